@@ -1,0 +1,59 @@
+"""The angular-correction torque (Eqs. 2.25, 2.26), with the listing's branch tracking.
+
+Rolling contact requires ``theta_i + theta_j = 2 alpha_ij`` (Eq. 2.25), alpha the bond's
+angle counter-clockwise from +y. The listing adds the torque
+
+    t^g_k = k_b1 / C_rot (theta_k + theta_k-1 - 2 alpha_k)            (Eq. 2.26, k_g = k_b)
+
+with the *unkinked* k_b1, and subtracts ``(t^g_i + t^g_i+1) dt`` from w_i. alpha comes
+from ``atan(dy/dx)`` and is kept continuous by counting half turns in ``npi``: a jump of
+more than 2 pi/3 between steps is taken as a clockwise passage through the vertical. A
+bond turning counter-clockwise through the vertical is mis-tracked, as in the listing.
+"""
+
+from __future__ import annotations
+
+import math
+
+from fibrerun._jit import kernel
+
+
+@kernel
+def angular_correction(x, y, theta, w, alpha, npi, tg, kg, dt, pi):
+    """Update alpha/npi (padded) and subtract the correction's angular velocity from w.
+
+    ``kg = k_b1 / C_rot``; ``pi`` is the value of pi in use (the listing's 3.14159 or
+    math.pi). Uses the positions and angles at the start of the step, as the listing.
+    """
+    n = x.size
+    for k in range(1, n):
+        dx = x[k] - x[k - 1]
+        dy = y[k] - y[k - 1]
+        previous = alpha[k]
+        if abs(dx) < 1.0e-10:
+            a = -npi[k] * pi
+        else:
+            a = -(0.5 * pi - math.atan(dy / dx)) - npi[k] * pi
+        if abs(a - previous) > pi * 2.0 / 3.0:
+            a -= pi
+            npi[k] += 1
+        alpha[k] = a
+        tg[k] = kg * (theta[k] + theta[k - 1] - 2.0 * a)
+    for i in range(n):
+        w[i] -= (tg[i] + tg[i + 1]) * dt
+
+
+@kernel
+def bond_angle_branch(x, y, alpha, npi, pi):
+    """Initialise alpha (= -phi of each bond) and its half-turn count for any start."""
+    for k in range(1, x.size):
+        dx = x[k] - x[k - 1]
+        dy = y[k] - y[k - 1]
+        a = -math.atan2(dx, dy)
+        if abs(dx) < 1.0e-10:
+            raw = 0.0
+        else:
+            raw = -(0.5 * pi - math.atan(dy / dx))
+        turns = round((raw - a) / pi)
+        npi[k] = turns
+        alpha[k] = raw - turns * pi

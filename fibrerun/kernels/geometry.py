@@ -1,0 +1,97 @@
+"""Shape measures of a chain of elements: bond frames, strain, deflection, profile.
+
+Used inside the integrators (for the stability guard and step-resolved observables) and by
+``fibrerun.observables`` on recorded frames, so both read the same definitions.
+"""
+
+from __future__ import annotations
+
+import math
+
+from fibrerun._jit import kernel
+
+
+@kernel
+def bond_frames(x, y, nx, ny, length):
+    """Unit normals n_ij (Eq. 2.10) and lengths of the N-1 bonds, into padded arrays."""
+    n = x.size
+    for k in range(1, n):
+        dx = x[k] - x[k - 1]
+        dy = y[k] - y[k - 1]
+        r = math.sqrt(dx * dx + dy * dy)
+        inv = 1.0 / r
+        nx[k] = dx * inv
+        ny[k] = dy * inv
+        length[k] = r
+
+
+@kernel
+def bond_strain_extremes(x, y):
+    """Return (min strain, bond of min, max strain, bond of max); strain = (l - 2)/2.
+
+    Bonds are numbered 1 .. N-1 from element 1's end. A non-finite length is returned as
+    the max with its bond, so a guard that checks the max catches NaN.
+    """
+    n = x.size
+    smin = math.inf
+    smax = -math.inf
+    kmin = 1
+    kmax = 1
+    for k in range(1, n):
+        dx = x[k] - x[k - 1]
+        dy = y[k] - y[k - 1]
+        s = 0.5 * math.sqrt(dx * dx + dy * dy) - 1.0
+        if not math.isfinite(s):
+            return s, k, s, k
+        if s < smin:
+            smin = s
+            kmin = k
+        if s > smax:
+            smax = s
+            kmax = k
+    return smin, kmin, smax, kmax
+
+
+@kernel
+def chord_deflection(x, y):
+    """Largest distance of an element centre from the end-to-end chord, in fibre lengths.
+
+    The chord joins the centres of elements 1 and N; the fibre length is L = 2N.
+    """
+    n = x.size
+    ex = x[n - 1] - x[0]
+    ey = y[n - 1] - y[0]
+    inv_chord = 1.0 / math.sqrt(ex * ex + ey * ey)
+    largest = 0.0
+    for i in range(1, n - 1):
+        d = abs((x[i] - x[0]) * ey - (y[i] - y[0]) * ex)
+        if d > largest:
+            largest = d
+    return largest * inv_chord / (2.0 * n)
+
+
+@kernel
+def flow_profile(y):
+    """Extent of the fibre normal to the flow, in fibre lengths: (max y - min y + 2)/(2N).
+
+    One element diameter is added so that a straight fibre across the flow is 1 (100 %),
+    as in Sec. 3.3.1 (Fig. 3.23).
+    """
+    lo = y[0]
+    hi = y[0]
+    for i in range(1, y.size):
+        lo = min(lo, y[i])
+        hi = max(hi, y[i])
+    return (hi - lo + 2.0) / (2.0 * y.size)
+
+
+@kernel
+def max_relative_speed(y, u, v):
+    """Largest element speed relative to the fluid U = y, V = 0 (Sec. 3.4), in a_o G."""
+    largest = 0.0
+    for i in range(y.size):
+        du = u[i] - y[i]
+        s = math.sqrt(du * du + v[i] * v[i])
+        if s > largest:
+            largest = s
+    return largest

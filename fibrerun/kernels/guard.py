@@ -1,0 +1,68 @@
+"""Stability guard and running extremes, evaluated every few steps inside an integrator.
+
+A run whose bond strain leaves ``|strain| <= max_abs_strain`` or whose state turns
+non-finite stops; ``failure`` then holds (t, step, bond, value, quantity) for the
+``NumericalInstability`` raised by the driver.
+"""
+
+from __future__ import annotations
+
+import math
+
+from fibrerun._jit import kernel
+from fibrerun.kernels.geometry import (
+    bond_strain_extremes,
+    chord_deflection,
+    flow_profile,
+    max_relative_speed,
+)
+
+# Rows of the ``extremes`` array.
+STRAIN_MIN = 0
+STRAIN_MAX = 1
+DEFLECTION_MAX = 2
+RELATIVE_SPEED_MAX = 3
+PROFILE_MAX = 4
+N_EXTREMES = 5
+
+# Codes of the quantity that left its bounds (``failure[4]``).
+NON_FINITE = 1.0
+BOND_STRAIN = 2.0
+
+
+@kernel
+def check_and_record(x, y, theta, u, v, w, t, step, max_abs_strain, t_settled, aligned, extremes, failure):
+    """Update the running extremes; return True (and fill ``failure``) if out of bounds.
+
+    The relative speed counts only from ``t_settled`` on: a fibre starts at rest in a
+    moving fluid, and that start-up slip is not what Sec. 3.4 measures. The flow profile
+    counts only once the fibre has first ``aligned`` with the flow (phi >= 90 deg), so
+    it measures the tumbles (Fig. 3.23), not the upright start.
+    """
+    smin, kmin, smax, kmax = bond_strain_extremes(x, y)
+    speed = max_relative_speed(y, u, v)
+    spin = 0.0
+    for i in range(w.size):
+        spin += abs(w[i]) + abs(theta[i])
+    if not (math.isfinite(smin) and math.isfinite(smax) and math.isfinite(speed) and math.isfinite(spin)):
+        failure[0] = t
+        failure[1] = step
+        failure[2] = kmax
+        failure[3] = math.nan
+        failure[4] = NON_FINITE
+        return True
+    extremes[STRAIN_MIN] = min(extremes[STRAIN_MIN], smin)
+    extremes[STRAIN_MAX] = max(extremes[STRAIN_MAX], smax)
+    if max(-smin, smax) > max_abs_strain:
+        failure[0] = t
+        failure[1] = step
+        failure[2] = kmax if smax >= -smin else kmin
+        failure[3] = smax if smax >= -smin else smin
+        failure[4] = BOND_STRAIN
+        return True
+    extremes[DEFLECTION_MAX] = max(extremes[DEFLECTION_MAX], chord_deflection(x, y))
+    if t >= t_settled:
+        extremes[RELATIVE_SPEED_MAX] = max(extremes[RELATIVE_SPEED_MAX], speed)
+    if aligned:
+        extremes[PROFILE_MAX] = max(extremes[PROFILE_MAX], flow_profile(y))
+    return False

@@ -1,0 +1,44 @@
+"""Jeffery's rigid ellipsoid in simple shear (Eqs. 1.1-1.4), the rigid-fibre benchmark."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class Jeffery:
+    """An ellipsoid of axis ratio ``r_e`` (the equivalent r_e* for a cylinder).
+
+    phi is clockwise from +y, time is t* = tG.
+    """
+
+    r_e: float
+
+    @property
+    def period(self) -> float:
+        """TG = 2 pi (r_e + 1/r_e) (Eq. 1.1)."""
+        return 2.0 * math.pi * (self.r_e + 1.0 / self.r_e)
+
+    def rate(self, phi_deg):
+        """dphi/dt* in rad per unit t* (Eq. 1.3)."""
+        k = (self.r_e**2 - 1.0) / (self.r_e**2 + 1.0)
+        return 0.5 * (1.0 + k * np.cos(2.0 * np.radians(phi_deg)))
+
+    def phi(self, t):
+        """phi(t*) in degrees from phi(0) = 0, unwrapped (Eq. 1.4)."""
+        tau = np.asarray(t, dtype=float) * self.r_e / (self.r_e**2 + 1.0)
+        phi = np.arctan2(self.r_e * np.sin(tau), np.cos(tau))
+        # phi and tau agree at every multiple of pi/2 and differ by less than pi/2 between
+        phi += 2.0 * math.pi * np.round((tau - phi) / (2.0 * math.pi))
+        return np.degrees(phi)
+
+    def crossing_time(self, angle_deg: float) -> float:
+        """t* at which phi first reaches ``angle_deg`` (multiples of 90: k TG/4)."""
+        turns, rest = divmod(angle_deg, 180.0)
+        tau_rest = math.atan(math.tan(math.radians(rest)) / self.r_e) if rest != 90.0 else math.pi / 2
+        if tau_rest < 0.0:
+            tau_rest += math.pi
+        return (turns * math.pi + tau_rest) * (self.r_e**2 + 1.0) / self.r_e

@@ -1,0 +1,44 @@
+"""Shape observables: deflection from the chord, tip orbits and the flow profile (Sec. 3.3.1)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from fibrerun.kernels.geometry import chord_deflection, flow_profile
+
+
+class Deflection:
+    """Largest distance of an element centre from the end-to-end chord, per frame, in
+    fibre lengths (Fig. 3.19); ``max`` over the frames."""
+
+    def compute(self, trajectory) -> Deflection:
+        self.t = trajectory.t
+        self.deflection = np.array([chord_deflection(x, y) for x, y in zip(trajectory.x, trajectory.y)])
+        self.max = float(self.deflection.max())
+        return self
+
+
+class TipOrbits:
+    """Orbits of the two tips (elements 1 and N) seen from a point moving at the expected
+    centroid velocity, the fluid's at the start height (Fig. 3.23), in fibre lengths;
+    ``max_profile_pct``: the largest extent normal to the flow, % of fibre length."""
+
+    def compute(self, trajectory) -> TipOrbits:
+        length = 2.0 * trajectory.x.shape[1]
+        xc0 = trajectory.x[0].mean()
+        yc0 = trajectory.y[0].mean()
+        frame_x = xc0 + yc0 * trajectory.t
+        self.t = trajectory.t
+        self.head = np.stack([trajectory.x[:, -1] - frame_x, trajectory.y[:, -1] - yc0], axis=1) / length
+        self.tail = np.stack([trajectory.x[:, 0] - frame_x, trajectory.y[:, 0] - yc0], axis=1) / length
+        self.profile_pct = 100.0 * np.array([flow_profile(y) for y in trajectory.y])
+        self.max_profile_pct = float(self.profile_pct.max())
+        return self
+
+    def plot(self, ax, **kwargs):
+        ax.plot(*self.head.T, **kwargs)
+        ax.plot(*self.tail.T, **kwargs)
+        ax.set_aspect("equal")
+        ax.set_xlabel("x / L")
+        ax.set_ylabel("y / L")
+        return ax

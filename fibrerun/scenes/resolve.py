@@ -1,0 +1,244 @@
+"""From a validated scene to what the kernels take: groups, constants, start, step constants."""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+import types
+import typing
+from dataclasses import dataclass
+from functools import cached_property
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from pydantic import BaseModel, ValidationError
+
+from fibrerun import MODEL_VERSION
+from fibrerun.kernels.correction import bond_angle_branch
+from fibrerun.kernels.thesis import N_STATE, THETA, X, Y, StepConstants
+from fibrerun.observables.bending import bending_numbers
+from fibrerun.physics import LISTING_PI, ElementConstants, Groups, element_constants, groups_from_physical
+from fibrerun.scenes.schema import At, Scene
+from fibrerun.scenes.yamlio import Located, SceneError, load_yaml_file, load_yaml_text
+
+MONITOR_INTERVAL = 0.005
+"""t* between stability checks and samples of the running extremes (deflection, speed)."""
+
+
+def _model_at(path: tuple) -> type[BaseModel] | None:
+    """The pydantic model that validates the mapping at ``path`` of a scene."""
+    model: Any = Scene
+    for part in path:
+        if isinstance(part, int):
+            continue
+        if not (isinstance(model, type) and issubclass(model, BaseModel)) or part not in model.model_fields:
+            return None
+        model = model.model_fields[part].annotation
+        while typing.get_origin(model) in (typing.Union, types.UnionType, list, typing.Annotated):
+            args = [a for a in typing.get_args(model) if a is not type(None)]
+            model = next((a for a in args if isinstance(a, type) and issubclass(a, BaseModel)), args[0])
+    return model if isinstance(model, type) and issubclass(model, BaseModel) else None
+
+
+def _located_error(located: Located, exc: ValidationError, prefix: tuple = ()) -> SceneError:
+    err = exc.errors()[0]
+    loc = prefix + tuple(err["loc"])
+    error = err.get("ctx", {}).get("error")
+    message = err["msg"].removeprefix("Value error, ")
+    if isinstance(error, At):
+        loc = loc + tuple(int(p) if p.isdigit() else p for p in error.key.split("."))
+        message = str(error)
+    elif err["type"] == "extra_forbidden":
+        model = _model_at(loc[len(prefix) : -1])
+        allowed = ", ".join(model.model_fields) if model else ""
+        message = "unknown key" + (f" (allowed: {allowed})" if allowed else "")
+    elif err["type"] == "missing":
+        message = "missing: this key is required"
+    elif not isinstance(err.get("input"), (dict, list)):
+        message = f"{message}, got {err['input']!r}"
+    return located.error(loc, message)
+
+
+def validate_scene(located: Located, path: tuple = ()) -> Scene:
+    """Validate the mapping at ``path`` of ``located`` as a Scene; errors name file:line: key."""
+    data = located.data
+    for part in path:
+        data = data[part]
+    if not isinstance(data, dict):
+        raise located.error(path, f"a scene must be a mapping, got {type(data).__name__}")
+    try:
+        return Scene.model_validate(data)
+    except ValidationError as exc:
+        raise _located_error(located, exc, path) from None
+
+
+def scene_hash(scene: Scene) -> str:
+    """Job identity: sha256 of the canonical JSON of the validated scene and MODEL_VERSION."""
+    canonical = json.dumps(
+        {"model_version": MODEL_VERSION, "scene": scene.model_dump(mode="json")},
+        sort_keys=True,
+        separators=(",", ":"),
+    )
+    return hashlib.sha256(canonical.encode()).hexdigest()[:16]
+
+
+@dataclass(frozen=True)
+class ResolvedScene:
+    """A validated scene with everything derived from it that a run needs."""
+
+    scene: Scene
+    groups: Groups
+    constants: ElementConstants
+    kink_bonds: tuple[tuple[int, float], ...]
+    hash: str
+
+    @property
+    def elements(self) -> int:
+        return self.groups.elements
+
+    @property
+    def fibre_length(self) -> float:
+        """L = 2N in units of a_o."""
+        return 2.0 * self.groups.elements
+
+    @property
+    def effects(self) -> frozenset[str]:
+        return frozenset(self.scene.effects)
+
+    @property
+    def dt(self) -> float:
+        return float(self.scene.integrator.dt)
+
+    @property
+    def t_end(self) -> float:
+        """The run's last time: ``stop.t_end``, or the safety cap for an angle stop."""
+        stop = self.scene.stop
+        if stop.t_end is not None:
+            return float(stop.t_end)
+        return 50.0 * self.elements * stop.angle_deg / 360.0 + 50.0
+
+    @property
+    def total_steps(self) -> int:
+        return max(1, round(self.t_end / self.dt))
+
+    @cached_property
+    def bending_numbers(self) -> dict[str, float]:
+        return bending_numbers(self.groups)
+
+    def bond_constants(self) -> tuple[np.ndarray, np.ndarray]:
+        """Padded per-bond k_s* and k_b* (entries 0 and N zero), kinks applied to k_b*."""
+        n = self.elements
+        ks = np.zeros(n + 1)
+        kb = np.zeros(n + 1)
+        ks[1:n] = self.constants.k_s
+        kb[1:n] = self.constants.k_b
+        for bond, factor in self.kink_bonds:
+            kb[bond] *= factor
+        return ks, kb
+
+    def initial_state(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """State (6, N) of a straight fibre at rest, and its bond angles and half turns."""
+        n = self.elements
+        start = self.scene.start
+        phi0 = math.radians(start.tilt_deg)
+        direction = np.array([math.sin(phi0), math.cos(phi0)])
+        offset = 1.0 if start.anchor == "upward" else -(n - 1.0)
+        along = offset + 2.0 * np.arange(n)
+        state = np.zeros((N_STATE, n))
+        state[X] = along * direction[0]
+        state[Y] = along * direction[1]
+        state[THETA] = -phi0
+        alpha = np.zeros(n + 1)
+        npi = np.zeros(n + 1, dtype=np.int64)
+        bond_angle_branch(state[X], state[Y], alpha, npi, self.constants.pi)
+        return state, alpha, npi
+
+    def step_constants(self) -> StepConstants:
+        c = self.constants
+        dt = self.dt
+        stop_angle = self.scene.stop.angle_deg
+        stop_angle = math.inf if stop_angle is None else float(stop_angle)
+        return StepConstants(
+            dt=dt,
+            inv_ctr=1.0 / c.C_tr,
+            inv_crot=1.0 / c.C_rot,
+            dt_ctr=dt / c.C_tr,
+            dt_crot=dt / c.C_rot,
+            drag_t=6.0 * c.pi,
+            drag_r=8.0 * c.pi,
+            kg=c.k_b / c.C_rot,
+            pi=float(c.pi),
+            max_abs_strain=float(self.scene.guard.max_abs_strain),
+            t_settled=10.0 * max(c.C_tr / (6.0 * c.pi), c.C_rot / (8.0 * c.pi)),
+            stop_angle=stop_angle,
+            stop_quarters=int(stop_angle // 90.0) if math.isfinite(stop_angle) else np.iinfo(np.int64).max,
+            monitor_every=max(1, round(MONITOR_INTERVAL / dt)),
+        )
+
+    def describe(self) -> dict[str, float | int | str]:
+        """The dimensionless groups and constants, for summaries and result tables."""
+        g, c = self.groups, self.constants
+        return {
+            "N": g.elements,
+            "k_el": g.k_el,
+            "Re_p": g.Re_p,
+            "wall_ratio": g.wall_ratio,
+            "density_ratio": g.density_ratio,
+            "C_tr": c.C_tr,
+            "C_rot": c.C_rot,
+            "k_s": c.k_s,
+            "k_b": c.k_b,
+            **self.bending_numbers,
+        }
+
+
+def resolve_scene(scene: Scene) -> ResolvedScene:
+    """Resolve a validated scene (either form of fibre) to groups and constants."""
+    fibre = scene.fibre
+    if fibre.dimensional:
+        groups = groups_from_physical(
+            elements=fibre.elements,
+            outer_radius=fibre.outer_radius,
+            wall_ratio=fibre.wall_ratio,
+            wall_density=fibre.wall_density,
+            youngs_modulus=fibre.youngs_modulus,
+            viscosity=scene.fluid.viscosity,
+            fluid_density=scene.fluid.density,
+            shear_rate=scene.fluid.shear_rate,
+            inertia=fibre.inertia,
+        )
+    else:
+        groups = Groups(
+            elements=fibre.elements,
+            k_el=fibre.k_el,
+            Re_p=fibre.Re_p,
+            wall_ratio=fibre.wall_ratio,
+            density_ratio=fibre.density_ratio or 1.0,
+            inertia=fibre.inertia,
+        )
+    pi = LISTING_PI if scene.listing.pi == "listing" else math.pi
+    constants = element_constants(groups, wall_mass_density=scene.listing.wall_mass_density, pi=pi)
+    kinks: dict[int, float] = {}
+    for kink in fibre.kinks:
+        bond = round(kink.at * fibre.elements)
+        kinks[bond] = kinks.get(bond, 1.0) * kink.factor
+    return ResolvedScene(
+        scene=scene,
+        groups=groups,
+        constants=constants,
+        kink_bonds=tuple(sorted(kinks.items())),
+        hash=scene_hash(scene),
+    )
+
+
+def load_scene(source: str | Path | dict, *, name: str = "<scene>") -> ResolvedScene:
+    """Read (a path, YAML text, or a mapping), validate and resolve a scene."""
+    if isinstance(source, dict):
+        located = Located(data=source, source=name)
+    elif isinstance(source, Path) or (isinstance(source, str) and "\n" not in source and source.endswith((".yaml", ".yml"))):
+        located = load_yaml_file(source)
+    else:
+        located = load_yaml_text(source, source=name)
+    return resolve_scene(validate_scene(located))

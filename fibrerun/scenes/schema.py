@@ -1,0 +1,211 @@
+"""The scene file: one simulation of one fibre (keys in SI units where dimensional).
+
+A fibre is given either dimensionally (the Table 3.4 parameters, with a ``fluid``
+section) or by its dimensionless groups (``k_el``, ``Re_p``, and ``density_ratio`` for a
+hollow fibre; no ``fluid`` section). Both resolve to the same internal scene
+(``fibrerun.scenes.resolve``).
+
+Example (Trial 1(b))::
+
+    fibre: {elements: 10, outer_radius: 1.0e-4, wall_ratio: 0.0, wall_density: 1000.0,
+            youngs_modulus: 100.0, inertia: sphere}
+    fluid: {viscosity: 1.0e-3, density: 1000.0, shear_rate: 10.0}
+    start: centred
+    effects: [drag, inertia, stretching, bending, no_slip]
+    integrator: {scheme: thesis, dt: 1.0e-5, tridiagonal: exact}
+    stop: {angle_deg: 360}
+    record: {every: 0.1}
+"""
+
+from __future__ import annotations
+
+from typing import Annotated, Literal
+
+from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, model_validator
+
+Positive = Annotated[float, Field(gt=0.0, allow_inf_nan=False)]
+Finite = Annotated[float, Field(allow_inf_nan=False)]
+
+EFFECTS = ("drag", "inertia", "stretching", "bending", "no_slip", "angular_correction")
+"""Effects a scene may call for:
+
+- ``drag``: Stokes drag and torque of the fluid on each element (Eqs. 2.20, 2.21);
+- ``inertia``: element mass and moment of inertia (C_tr, C_rot; Eqs. 2.22, 2.23);
+- ``stretching``: the axial bond springs (Eq. 2.9);
+- ``bending``: bending torques between neighbours (Eq. 2.12);
+- ``no_slip``: the tangential no-slip impulse at each contact (Eq. 2.24, App. D);
+- ``angular_correction``: the rolling-contact correction torque (Eq. 2.26).
+"""
+DEFAULT_EFFECTS = ["drag", "inertia", "stretching", "bending", "no_slip"]
+
+
+class At(ValueError):
+    """A validation problem of one key inside the model being validated."""
+
+    def __init__(self, key: str, message: str):
+        super().__init__(message)
+        self.key = key
+
+
+class _Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid", strict=True, frozen=True)
+
+
+class Kink(_Strict):
+    """A local weakness: bending constant of the bond at ``at`` scaled by ``factor``.
+
+    ``at`` is the fraction of the length from element 1's end; bond j sits at j/N, and
+    ``at`` is rounded to the nearest bond.
+    """
+
+    at: Annotated[float, Field(gt=0.0, lt=1.0)]
+    factor: Positive
+
+
+class Fibre(_Strict):
+    """The fibre: dimensional (``outer_radius``, ``wall_density``, ``youngs_modulus``)
+    or dimensionless (``k_el``, ``Re_p``, ``density_ratio``)."""
+
+    elements: Annotated[int, Field(ge=2, le=100_000)]
+    wall_ratio: Annotated[float, Field(ge=0.0, lt=1.0)] = 0.0
+    inertia: Literal["cylinder", "sphere"] = "cylinder"
+    kinks: list[Kink] = []
+    outer_radius: Positive | None = None
+    wall_density: Positive | None = None
+    youngs_modulus: Positive | None = None
+    k_el: Positive | None = None
+    Re_p: Positive | None = None
+    density_ratio: Positive | None = None
+
+    @property
+    def dimensional(self) -> bool:
+        return self.k_el is None and self.Re_p is None and self.density_ratio is None
+
+    @model_validator(mode="after")
+    def _one_form(self) -> Fibre:
+        physical = {"outer_radius": self.outer_radius, "wall_density": self.wall_density, "youngs_modulus": self.youngs_modulus}
+        groups = {"k_el": self.k_el, "Re_p": self.Re_p}
+        given_physical = [k for k, v in physical.items() if v is not None]
+        given_groups = [k for k, v in groups.items() if v is not None] + (["density_ratio"] if self.density_ratio else [])
+        if given_physical and given_groups:
+            raise At(
+                given_groups[0],
+                f"give the fibre dimensionally ({', '.join(physical)}) or by its groups "
+                f"(k_el, Re_p, density_ratio), not both",
+            )
+        missing = [k for k, v in (physical if given_physical else groups).items() if v is None]
+        if missing:
+            raise At(missing[0], "missing: the fibre needs " + ", ".join(missing)
+                     + ("" if given_physical else " (or the dimensional outer_radius, wall_density, youngs_modulus)"))
+        if given_groups and self.wall_ratio > 0.0 and self.density_ratio is None:
+            raise At("density_ratio", "missing: a hollow fibre (wall_ratio > 0) given by its groups needs it")
+        return self
+
+
+class Fluid(_Strict):
+    """The fluid and the Couette flow U = G y: viscosity [Pa s], density [kg/m^3], G [1/s]."""
+
+    viscosity: Positive
+    density: Positive
+    shear_rate: Positive
+
+
+class Start(_Strict):
+    """A straight fibre at rest, tilted clockwise from +y by ``tilt_deg``.
+
+    ``anchor: upward`` puts element 1's end at the origin (element 1 at y = 1 when
+    upright, as the listing and Trial 1(c) on); ``centred`` centres the fibre on the
+    origin (Trial 1(a)). In a scene, ``start: upward`` and ``start: centred`` are the
+    upright fibre.
+    """
+
+    tilt_deg: Annotated[float, Field(ge=-180.0, le=180.0)] = 0.0
+    anchor: Literal["upward", "centred"] = "upward"
+
+
+def _start_shorthand(value):
+    if isinstance(value, str):
+        if value not in ("upward", "centred"):
+            raise ValueError(f"expected upward, centred or {{tilt_deg: ..., anchor: ...}}, got {value!r}")
+        return {"tilt_deg": 0.0, "anchor": value}
+    return value
+
+
+class Integrator(_Strict):
+    """Time stepping. ``thesis`` is the listing's explicit scheme; ``tridiagonal``
+    chooses an exact Thomas solve or the printed (inexact) subroutine."""
+
+    scheme: Literal["thesis"] = "thesis"
+    dt: Annotated[float, Field(gt=0.0, le=1.0)]
+    tridiagonal: Literal["exact", "listing"] = "exact"
+
+
+class Stop(_Strict):
+    """Stop once phi has passed ``angle_deg`` or at ``t_end`` (t* = tG), whichever first.
+
+    With only an angle, ``t_end`` defaults to a safety cap of 50 N (angle/360) + 50.
+    """
+
+    angle_deg: Positive | None = None
+    t_end: Positive | None = None
+
+    @model_validator(mode="after")
+    def _something(self) -> Stop:
+        if self.angle_deg is None and self.t_end is None:
+            raise At("angle_deg", "missing: give angle_deg, t_end, or both")
+        return self
+
+
+class Record(_Strict):
+    """Save a frame (x, y, theta of every element) every ``every`` units of t*."""
+
+    every: Positive
+
+
+class Guard(_Strict):
+    """Stability bounds: a run stops as diverged once |bond strain| exceeds this."""
+
+    max_abs_strain: Positive = 4.0
+
+
+class Listing(_Strict):
+    """Reproduce slips of the Appendix F listing (defaults: the corrected model).
+
+    ``wall_mass_density: fluid`` takes the wall mass inside C_rot with the fluid density
+    (``amp ... rhof``; Table E.15 is reproduced only with ``wall``); ``pi: listing`` uses
+    3.14159.
+    """
+
+    wall_mass_density: Literal["wall", "fluid"] = "wall"
+    pi: Literal["exact", "listing"] = "exact"
+
+
+class Scene(_Strict):
+    """One simulation: fibre, fluid, start, effects, integrator, stop, what to record."""
+
+    fibre: Fibre
+    fluid: Fluid | None = None
+    start: Annotated[Start, BeforeValidator(_start_shorthand)] = Start()
+    effects: list[Literal[EFFECTS]] = DEFAULT_EFFECTS  # type: ignore[valid-type]
+    integrator: Integrator
+    stop: Stop
+    record: Record | None = None
+    guard: Guard = Guard()
+    listing: Listing = Listing()
+
+    @model_validator(mode="after")
+    def _consistent(self) -> Scene:
+        if len(set(self.effects)) != len(self.effects):
+            raise At("effects", "an effect is listed twice")
+        if self.fibre.dimensional and self.fluid is None:
+            raise At("fluid", "missing: a dimensional fibre needs a fluid section (viscosity, density, shear_rate)")
+        if not self.fibre.dimensional and self.fluid is not None:
+            raise At("fluid", "a fibre given by its groups (k_el, Re_p) takes no fluid section")
+        if self.integrator.scheme == "thesis" and "inertia" not in self.effects:
+            raise At("effects", "the thesis scheme integrates inertia explicitly and needs the inertia effect")
+        for i, kink in enumerate(self.fibre.kinks):
+            bond = round(kink.at * self.fibre.elements)
+            if not 1 <= bond <= self.fibre.elements - 1:
+                raise At(f"fibre.kinks.{i}.at", f"{kink.at} lies on no bond of a {self.fibre.elements}-element fibre "
+                         f"(bonds sit at j/N, j = 1 .. N-1)")
+        return self

@@ -1,0 +1,200 @@
+"""Run one scene: drive the compiled kernel in chunks, record frames, build the summary.
+
+The kernel does the stepping, the step-resolved crossings and the stability guard; this
+module owns allocation, timing, recording and the conversion to observables.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+import pandas as pd
+import pyarrow as pa
+
+from fibrerun import __version__
+from fibrerun.kernels.guard import (
+    BOND_STRAIN,
+    DEFLECTION_MAX,
+    N_EXTREMES,
+    PROFILE_MAX,
+    RELATIVE_SPEED_MAX,
+    STRAIN_MAX,
+    STRAIN_MIN,
+)
+from fibrerun.kernels.thesis import DIVERGED, N_WORK, STOPPED, THETA, X, Y, make_thesis_advance
+from fibrerun.observables.orientation import crossing_summary
+from fibrerun.observables.translation import centroid_lag
+from fibrerun.scenes.resolve import ResolvedScene
+
+CHUNK_T = 1.0
+"""t* advanced per kernel call when no frames are recorded (keeps Ctrl-C responsive)."""
+
+
+class NumericalInstability(RuntimeError):
+    """A run left its stability bounds: bond strain too large, or a non-finite state."""
+
+    def __init__(self, t: float, step: int, bond: int, quantity: str, value: float):
+        self.t, self.step, self.bond, self.quantity, self.value = t, step, bond, quantity, value
+        super().__init__(f"{quantity} = {value:.6g} at bond {bond}, t* = {t:.6g} (step {step})")
+
+
+@dataclass
+class Trajectory:
+    """Recorded frames: times t (F,) and x, y, theta (F, N), lengths in a_o, t* = tG."""
+
+    t: np.ndarray
+    x: np.ndarray
+    y: np.ndarray
+    theta: np.ndarray
+
+    def to_frame(self) -> pd.DataFrame:
+        """Long table with columns t, element (1-based), x, y, theta."""
+        frames, n = self.x.shape
+        return pd.DataFrame(
+            {
+                "t": np.repeat(self.t, n),
+                "element": np.tile(np.arange(1, n + 1, dtype=np.int32), frames),
+                "x": self.x.ravel(),
+                "y": self.y.ravel(),
+                "theta": self.theta.ravel(),
+            }
+        )
+
+    SCHEMA = pa.schema(
+        [
+            pa.field("t", pa.float64(), metadata={"unit": "t* = t G"}),
+            pa.field("element", pa.int32(), metadata={"unit": "1 .. N from element 1"}),
+            pa.field("x", pa.float64(), metadata={"unit": "a_o"}),
+            pa.field("y", pa.float64(), metadata={"unit": "a_o"}),
+            pa.field("theta", pa.float64(), metadata={"unit": "rad, counter-clockwise"}),
+        ]
+    )
+
+    def to_table(self, metadata: dict[str, str] | None = None) -> pa.Table:
+        """The long table as Arrow, units in the field metadata."""
+        table = pa.Table.from_pandas(self.to_frame(), schema=self.SCHEMA, preserve_index=False)
+        return table.replace_schema_metadata({k: str(v) for k, v in (metadata or {}).items()})
+
+    @classmethod
+    def from_frame(cls, df: pd.DataFrame) -> Trajectory:
+        n = int(df["element"].max())
+        t = df["t"].to_numpy()[::n]
+        shape = (t.size, n)
+        return cls(t, *(df[c].to_numpy().reshape(shape) for c in ("x", "y", "theta")))
+
+
+@dataclass
+class RunResult:
+    """What one run produced: the summary (observables and run facts) and the frames."""
+
+    resolved: ResolvedScene
+    summary: dict[str, Any]
+    trajectory: Trajectory | None
+    final_state: np.ndarray
+    instability: NumericalInstability | None = None
+    extra: dict[str, Any] = field(default_factory=dict)
+
+    @property
+    def status(self) -> str:
+        return self.summary["status"]
+
+
+def _advance_kernel(resolved: ResolvedScene):
+    effects = resolved.effects
+    return make_thesis_advance(
+        "drag" in effects,
+        "stretching" in effects,
+        "bending" in effects,
+        "no_slip" in effects,
+        "angular_correction" in effects,
+        resolved.scene.integrator.tridiagonal == "listing",
+    )
+
+
+def _crossing_slots(resolved: ResolvedScene) -> int:
+    """How many quarter-turn crossing times to keep (at least up to 360 degrees)."""
+    stop = resolved.scene.stop
+    by_angle = math.ceil(stop.angle_deg / 90.0) if stop.angle_deg else 0
+    by_time = math.ceil(resolved.t_end / math.pi) + 4  # a quarter turn takes more than pi
+    return max(4, by_angle if stop.t_end is None else max(by_angle, by_time))
+
+
+def run_scene(resolved: ResolvedScene) -> RunResult:
+    """Simulate a resolved scene to its stop; a divergence is a result, not an exception."""
+    n = resolved.elements
+    state, alpha, npi = resolved.initial_state()
+    ks, kb = resolved.bond_constants()
+    consts = resolved.step_constants()
+    work = np.zeros((N_WORK, n + 1))
+    orient = np.array([state[X, -1] - state[X, 0], state[Y, -1] - state[Y, 0]])
+    counters = np.array([0, math.floor(resolved.scene.start.tilt_deg / 90.0)], dtype=np.int64)
+    crossing_t = np.full(_crossing_slots(resolved), np.nan)
+    crossing_defl = np.full_like(crossing_t, np.nan)
+    extremes = np.zeros(N_EXTREMES)
+    extremes[STRAIN_MIN], extremes[STRAIN_MAX] = math.inf, -math.inf
+    failure = np.zeros(5)
+    args = (ks, kb, alpha, npi, work, consts, orient, counters, crossing_t, crossing_defl, extremes, failure)
+
+    advance = _advance_kernel(resolved)
+    tic = time.perf_counter()
+    advance(state.copy(), *(a.copy() if isinstance(a, np.ndarray) else a for a in args), 0)
+    compile_s = time.perf_counter() - tic
+
+    record = resolved.scene.record
+    total = resolved.total_steps
+    chunk = max(1, round(record.every / resolved.dt)) if record else max(1, round(CHUNK_T / resolved.dt))
+    frames_t, frames = [0.0], [state[[X, Y, THETA]].copy()]
+    code = 0
+    tic = time.perf_counter()
+    while counters[0] < total:
+        code = advance(state, *args, min(chunk, total - counters[0]))
+        if record and code == 0:
+            frames_t.append(counters[0] * resolved.dt)
+            frames.append(state[[X, Y, THETA]].copy())
+        if code != 0:
+            break
+    wall_s = time.perf_counter() - tic
+    if record and frames_t[-1] != counters[0] * resolved.dt:
+        frames_t.append(counters[0] * resolved.dt)
+        frames.append(state[[X, Y, THETA]].copy())
+
+    steps = int(counters[0])
+    t_final = steps * resolved.dt
+    instability = None
+    if code == DIVERGED:
+        quantity = "bond strain" if failure[4] == BOND_STRAIN else "non-finite state"
+        instability = NumericalInstability(float(failure[0]), int(failure[1]), int(failure[2]), quantity, float(failure[3]))
+    trajectory = None
+    if record:
+        stacked = np.stack(frames)
+        trajectory = Trajectory(np.array(frames_t), stacked[:, 0], stacked[:, 1], stacked[:, 2])
+
+    initial, _, _ = resolved.initial_state()
+    summary: dict[str, Any] = {
+        "status": "diverged" if instability else "ok",
+        "error": str(instability) if instability else None,
+        "stop_reason": "diverged" if instability else ("angle" if code == STOPPED else "t_end"),
+        **crossing_summary(crossing_t, crossing_defl),
+        "max_deflection": float(extremes[DEFLECTION_MAX]),
+        "max_relative_speed": float(extremes[RELATIVE_SPEED_MAX]),
+        "max_profile_pct": 100.0 * float(extremes[PROFILE_MAX]),
+        "strain_min": float(extremes[STRAIN_MIN]) if math.isfinite(extremes[STRAIN_MIN]) else None,
+        "strain_max": float(extremes[STRAIN_MAX]) if math.isfinite(extremes[STRAIN_MAX]) else None,
+        "centroid_lag": centroid_lag(initial[X], initial[Y], state[X], t_final, resolved.fibre_length),
+        "t_final": t_final,
+        "steps": steps,
+        "element_steps": steps * n,
+        "wall_s": wall_s,
+        "compile_s": compile_s,
+        "scheme": resolved.scene.integrator.scheme,
+        "dt": resolved.dt,
+        "motion": "chain",
+        "scene_hash": resolved.hash,
+        "fibrerun_version": __version__,
+        **resolved.describe(),
+    }
+    return RunResult(resolved, summary, trajectory, state, instability)
