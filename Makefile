@@ -14,9 +14,9 @@ $(STAMP): pyproject.toml
 
 setup: $(STAMP)
 
-## The main job: a real run with its summary.
+## The main job: thesis Series 3 as a campaign on a local dask cluster (about 3 minutes on 2 cores).
 run: $(STAMP)
-	$(BIN)/fibrerun run campaigns/scenes/trial-1b.yaml
+	$(BIN)/fibrerun campaign campaigns/series3.yaml
 
 ## The test suite (the long thesis runs, marked slow, are left to test-slow).
 test: $(STAMP)
@@ -27,6 +27,7 @@ test-slow: $(STAMP)
 
 bench: $(STAMP)
 	$(BIN)/python benchmarks/bench_kernels.py
+	$(BIN)/python benchmarks/bench_campaign.py
 
 clean:
 	rm -rf $(VENV) build *.egg-info .pytest_cache .hypothesis

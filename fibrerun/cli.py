@@ -1,7 +1,11 @@
 """The ``fibrerun`` command.
 
-``fibrerun run SCENE.yaml [--json] [--out DIR]`` runs one scene. Exit status: 0 ok,
-1 the run diverged, 2 bad input, 130 interrupted.
+- ``fibrerun run SCENE.yaml [--json] [--out DIR]`` runs one scene;
+- ``fibrerun campaign FILE [--dry-run] [--workers N] [--scheduler ADDRESS] [--out DIR] [--force]``
+  runs a campaign on dask;
+- ``fibrerun status DIR`` summarises a results folder.
+
+Exit status: 0 all ok, 1 a run diverged or failed, 2 bad input, 130 interrupted.
 """
 
 from __future__ import annotations
@@ -16,12 +20,17 @@ EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT, EXIT_INTERRUPTED = 0, 1, 2, 130
 JSON_KEYS_FIRST = ("t90", "t180", "t270", "t360", "TG", "deflection_at_180", "max_deflection", "steps", "status", "wall_s", "compile_s")
 
 
-def _fmt(value, digits: int = 4) -> str:
-    if value is None:
+def _fmt(value, digits: int = 5) -> str:
+    """Numbers to ``digits`` significant figures; None and NaN as '-'."""
+    if value is None or (isinstance(value, float) and value != value):
         return "-"
     if isinstance(value, float):
-        return f"{value:.{digits}g}" if abs(value) < 1e-3 or abs(value) >= 1e5 else f"{value:.{digits}f}"
+        return f"{value:.{digits}g}"
     return str(value)
+
+
+def _time(value) -> str:
+    return "-" if value is None else f"{value:.4f}"
 
 
 def format_summary(summary: dict, source: str) -> str:
@@ -36,12 +45,12 @@ def format_summary(summary: dict, source: str) -> str:
         "",
         "  angle   t*        quadrant",
     ]
-    for k, dt_q in enumerate(s["quadrant_times"]):
+    for k, quadrant in enumerate(s["quadrant_times"]):
         angle = 90 * (k + 1)
-        lines.append(f"  {angle:>4}   {_fmt(s.get(f't{angle}')):>8}  {_fmt(dt_q):>8}")
+        lines.append(f"  {angle:>4}   {_time(s.get(f't{angle}')):>9}  {_time(quadrant):>9}")
     lines += [
         "",
-        f"  TG = 2 (t360 - t180)      {_fmt(s['TG'])}",
+        f"  TG = 2 (t360 - t180)      {_time(s['TG'])}",
         f"  deflection at 180 deg     {_fmt(s['deflection_at_180'])} fibre lengths   (max {_fmt(s['max_deflection'])})",
         f"  bond strain               {_fmt(s['strain_min'])} .. {_fmt(s['strain_max'])}",
         f"  centroid lag              {_fmt(s['centroid_lag'])} fibre lengths",
@@ -81,6 +90,62 @@ def _cmd_run(args) -> int:
     return EXIT_OK if result.status == "ok" else EXIT_FAILED
 
 
+def _job_table(jobs, df=None) -> str:
+    """One line per job: trial, swept values, groups, and results where there are some."""
+    rows = []
+    by_id = {} if df is None else {r["job_id"]: r for r in df.to_dict("records")}
+    for job in jobs:
+        g = job.resolved.describe()
+        r = by_id.get(job.id, {})
+        params = " ".join(f"{k}={v:g}" if isinstance(v, float) else f"{k}={v}" for k, v in job.params.items())
+        rows.append([job.id, job.trial, params, str(g["N"]), _fmt(g["k_el"]), _fmt(g["Re_p"]), _fmt(job.resolved.dt)]
+                    + ([f"{job.cost:.2e}", "done" if r.get("status") == "ok" else ""] if df is None or not r else
+                       [_fmt(r.get("TG")), _fmt(r.get("deflection_at_180")), r.get("status", ""), _fmt(r.get("wall_s"), 3)]))
+    head = ["job", "trial", "sweep", "N", "k_el", "Re_p", "dt"]
+    head += ["est. element-steps", ""] if df is None else ["TG", "defl. 180", "status", "wall s"]
+    widths = [max(len(str(x)) for x in col) for col in zip(head, *rows)]
+    lines = ["  ".join(str(x).ljust(w) for x, w in zip(line, widths)).rstrip() for line in [head, *rows]]
+    return "\n".join(lines)
+
+
+def _cmd_campaign(args) -> int:
+    from fibrerun.campaigns import ResultStore, load_campaign, run_campaign
+    from fibrerun.scenes import SceneError
+
+    try:
+        campaign = load_campaign(args.file)
+    except SceneError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    store = ResultStore(Path(args.out) if args.out else Path("results") / campaign.name)
+    if args.dry_run:
+        done = store.ok_ids()
+        print(f"{campaign.name}: {len(campaign.jobs)} jobs ({len([j for j in campaign.jobs if j.id in done])} done), "
+              f"{sum(j.cost for j in campaign.jobs):.3e} element-steps estimated; results in {store.root}")
+        print(_job_table(campaign.jobs))
+        return EXIT_OK
+    report = run_campaign(campaign, store, workers=args.workers, scheduler=args.scheduler, force=args.force,
+                          progress=not args.no_progress, batch_cost=args.batch_cost)
+    df = store.read()
+    print(_job_table(campaign.jobs, df))
+    print(f"results: {store.results_dir}  ({report.skipped} already done, {len(report.statuses)} run)")
+    if report.interrupted:
+        print("interrupted: finished jobs are saved; run again to resume", file=sys.stderr)
+        return EXIT_INTERRUPTED
+    statuses = dict(zip(df["job_id"], df["status"]))
+    return EXIT_OK if all(statuses.get(j.id) == "ok" for j in campaign.jobs) else EXIT_FAILED
+
+
+def _cmd_status(args) -> int:
+    from fibrerun.campaigns import status_report
+
+    if not (Path(args.dir) / "results.parquet").is_dir():
+        print(f"error: {args.dir}: no results.parquet folder here", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    print(status_report(Path(args.dir)))
+    return EXIT_OK
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="fibrerun", description="Flexible fibres tumbling in shear flow (Wherrett 1996).")
     parser.add_argument("--version", action="version", version=f"fibrerun {__import__('fibrerun').__version__}")
@@ -90,6 +155,20 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--json", action="store_true", help="print one JSON object instead of the summary")
     run.add_argument("--out", metavar="DIR", help="write summary.json, scene.json and trajectory.parquet here")
     run.set_defaults(handler=_cmd_run)
+    camp = sub.add_parser("campaign", help="run a campaign (a series of scenes) on dask")
+    camp.add_argument("file", help="campaign YAML file")
+    camp.add_argument("--dry-run", action="store_true", help="list the jobs and their estimated cost; run nothing")
+    camp.add_argument("--workers", type=int, default=None, help="LocalCluster worker processes (default: one per core)")
+    camp.add_argument("--scheduler", metavar="ADDRESS", help="run on an existing dask cluster instead")
+    camp.add_argument("--out", metavar="DIR", help="results folder (default: results/<campaign name>)")
+    camp.add_argument("--force", action="store_true", help="rerun jobs that already have an ok row")
+    camp.add_argument("--no-progress", action="store_true", help="no progress bar")
+    camp.add_argument("--batch-cost", type=float, default=2.0e7, metavar="ELEMENT_STEPS",
+                      help="group jobs cheaper than this into one task (default 2e7)")
+    camp.set_defaults(handler=_cmd_campaign)
+    status = sub.add_parser("status", help="summarise a campaign's results folder")
+    status.add_argument("dir", help="results folder")
+    status.set_defaults(handler=_cmd_status)
     return parser
 
 

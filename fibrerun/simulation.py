@@ -9,7 +9,7 @@ from __future__ import annotations
 import math
 import time
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 import pandas as pd
@@ -25,7 +25,7 @@ from fibrerun.kernels.guard import (
     STRAIN_MAX,
     STRAIN_MIN,
 )
-from fibrerun.kernels.thesis import DIVERGED, N_WORK, STOPPED, THETA, X, Y, make_thesis_advance
+from fibrerun.kernels.thesis import DIVERGED, N_WORK, STOPPED, THETA, X, Y, StepConstants, make_thesis_advance
 from fibrerun.observables.orientation import crossing_summary
 from fibrerun.observables.translation import centroid_lag
 from fibrerun.scenes.resolve import ResolvedScene
@@ -115,6 +115,31 @@ def _advance_kernel(resolved: ResolvedScene):
     )
 
 
+class KernelArgs(NamedTuple):
+    """The arguments of an advance kernel but ``n_steps``, in order (see ``make_thesis_advance``)."""
+
+    state: np.ndarray
+    ks: np.ndarray
+    kb: np.ndarray
+    alpha: np.ndarray
+    npi: np.ndarray
+    work: np.ndarray
+    consts: StepConstants
+    orient: np.ndarray
+    counters: np.ndarray
+    crossing_t: np.ndarray
+    crossing_defl: np.ndarray
+    extremes: np.ndarray
+    failure: np.ndarray
+
+
+def compile_kernel(resolved: ResolvedScene) -> float:
+    """Compile (or load from the disk cache) the scene's kernel; returns the seconds taken."""
+    tic = time.perf_counter()
+    _advance_kernel(resolved)(*_kernel_args(resolved), 0)
+    return time.perf_counter() - tic
+
+
 def _crossing_slots(resolved: ResolvedScene) -> int:
     """How many quarter-turn crossing times to keep (at least up to 360 degrees)."""
     stop = resolved.scene.stop
@@ -123,26 +148,27 @@ def _crossing_slots(resolved: ResolvedScene) -> int:
     return max(4, by_angle if stop.t_end is None else max(by_angle, by_time))
 
 
-def run_scene(resolved: ResolvedScene) -> RunResult:
-    """Simulate a resolved scene to its stop; a divergence is a result, not an exception."""
+def _kernel_args(resolved: ResolvedScene) -> KernelArgs:
+    """Freshly allocated kernel arguments for one run from the scene's start."""
     n = resolved.elements
     state, alpha, npi = resolved.initial_state()
     ks, kb = resolved.bond_constants()
-    consts = resolved.step_constants()
-    work = np.zeros((N_WORK, n + 1))
     orient = np.array([state[X, -1] - state[X, 0], state[Y, -1] - state[Y, 0]])
     counters = np.array([0, math.floor(resolved.scene.start.tilt_deg / 90.0)], dtype=np.int64)
     crossing_t = np.full(_crossing_slots(resolved), np.nan)
-    crossing_defl = np.full_like(crossing_t, np.nan)
     extremes = np.zeros(N_EXTREMES)
     extremes[STRAIN_MIN], extremes[STRAIN_MAX] = math.inf, -math.inf
-    failure = np.zeros(5)
-    args = (ks, kb, alpha, npi, work, consts, orient, counters, crossing_t, crossing_defl, extremes, failure)
+    return KernelArgs(state, ks, kb, alpha, npi, np.zeros((N_WORK, n + 1)), resolved.step_constants(), orient,
+                      counters, crossing_t, np.full_like(crossing_t, np.nan), extremes, np.zeros(5))
 
+
+def run_scene(resolved: ResolvedScene) -> RunResult:
+    """Simulate a resolved scene to its stop; a divergence is a result, not an exception."""
+    n = resolved.elements
+    compile_s = compile_kernel(resolved)
     advance = _advance_kernel(resolved)
-    tic = time.perf_counter()
-    advance(state.copy(), *(a.copy() if isinstance(a, np.ndarray) else a for a in args), 0)
-    compile_s = time.perf_counter() - tic
+    args = _kernel_args(resolved)
+    state, counters, extremes, failure = args.state, args.counters, args.extremes, args.failure
 
     record = resolved.scene.record
     total = resolved.total_steps
@@ -151,7 +177,7 @@ def run_scene(resolved: ResolvedScene) -> RunResult:
     code = 0
     tic = time.perf_counter()
     while counters[0] < total:
-        code = advance(state, *args, min(chunk, total - counters[0]))
+        code = advance(*args, min(chunk, total - counters[0]))
         if record and code == 0:
             frames_t.append(counters[0] * resolved.dt)
             frames.append(state[[X, Y, THETA]].copy())
@@ -178,7 +204,7 @@ def run_scene(resolved: ResolvedScene) -> RunResult:
         "status": "diverged" if instability else "ok",
         "error": str(instability) if instability else None,
         "stop_reason": "diverged" if instability else ("angle" if code == STOPPED else "t_end"),
-        **crossing_summary(crossing_t, crossing_defl),
+        **crossing_summary(args.crossing_t, args.crossing_defl),
         "max_deflection": float(extremes[DEFLECTION_MAX]),
         "max_relative_speed": float(extremes[RELATIVE_SPEED_MAX]),
         "max_profile_pct": 100.0 * float(extremes[PROFILE_MAX]),

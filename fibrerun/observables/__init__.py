@@ -5,7 +5,7 @@ attributes) or a pure function, shared by the driver, the tests and the reports.
 """
 
 from fibrerun.observables.bending import bending_numbers
-from fibrerun.observables.jeffery import Jeffery
+from fibrerun.observables.jeffery import Jeffery, chain_axis_ratio
 from fibrerun.observables.orientation import Orientation, crossing_summary
 from fibrerun.observables.shape import Deflection, TipOrbits
 from fibrerun.observables.translation import CentroidDrift, centroid_lag
@@ -17,6 +17,7 @@ __all__ = [
     "Orientation",
     "TipOrbits",
     "bending_numbers",
+    "chain_axis_ratio",
     "centroid_lag",
     "crossing_summary",
 ]

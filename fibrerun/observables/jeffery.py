@@ -42,3 +42,14 @@ class Jeffery:
         if tau_rest < 0.0:
             tau_rest += math.pi
         return (turns * math.pi + tau_rest) * (self.r_e**2 + 1.0) / self.r_e
+
+
+def chain_axis_ratio(elements: int) -> float:
+    """Equivalent axis ratio of a rigid, inertialess chain of N free-draining spheres.
+
+    Torque balance with drag 6 pi, torque 8 pi and rolling contacts gives
+    ``dphi/dt = (6 pi S cos^2 phi + 4 pi N) / (6 pi S + 8 pi N)`` with
+    ``S = N (N^2 - 1) / 3``: Jeffery's Eq. 1.3 with ``r_e = sqrt((N^2 + 1) / 2)``
+    (7.11 for N = 10, 42.4 for N = 60; the thesis's measured r_e* are 7.76 and 39.8).
+    """
+    return math.sqrt((elements * elements + 1.0) / 2.0)

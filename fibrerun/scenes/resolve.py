@@ -19,6 +19,7 @@ from fibrerun import MODEL_VERSION
 from fibrerun.kernels.correction import bond_angle_branch
 from fibrerun.kernels.thesis import N_STATE, THETA, X, Y, StepConstants
 from fibrerun.observables.bending import bending_numbers
+from fibrerun.observables.jeffery import Jeffery, chain_axis_ratio
 from fibrerun.physics import LISTING_PI, ElementConstants, Groups, element_constants, groups_from_physical
 from fibrerun.scenes.schema import At, Scene
 from fibrerun.scenes.yamlio import Located, SceneError, load_yaml_file, load_yaml_text
@@ -122,6 +123,16 @@ class ResolvedScene:
     @property
     def total_steps(self) -> int:
         return max(1, round(self.t_end / self.dt))
+
+    @property
+    def estimated_steps(self) -> int:
+        """Steps the run should take: to t_end, or to the stop angle at the rigid chain's
+        Jeffery rate (flexible fibres turn faster, so this errs long)."""
+        t = self.t_end
+        angle = self.scene.stop.angle_deg
+        if angle is not None:
+            t = min(t, Jeffery(chain_axis_ratio(self.elements)).period * angle / 360.0 + 1.0)
+        return max(1, round(t / self.dt))
 
     @cached_property
     def bending_numbers(self) -> dict[str, float]:

@@ -48,19 +48,29 @@ class Located:
     data: Any
     source: str
     lines: dict[Path_, int] = field(default_factory=dict)
+    names: dict[Path_, str] = field(default_factory=dict)
+    """Key names to report where they differ from the path (a scene inside a campaign)."""
+
+    def _anchor(self, path: Path_) -> Path_:
+        path = tuple(path)
+        while path and path not in self.lines:
+            path = path[:-1]
+        return path
 
     def line_of(self, path: Path_) -> int | None:
         """Line of ``path``, or of its nearest ancestor that stands in the file."""
+        return self.lines.get(self._anchor(path))
+
+    def key_of(self, path: Path_) -> str:
+        """The dotted key to report for ``path``."""
         path = tuple(path)
-        while path:
-            if path in self.lines:
-                return self.lines[path]
-            path = path[:-1]
-        return self.lines.get(())
+        anchor = self._anchor(path)
+        head = self.names.get(anchor, ".".join(str(p) for p in anchor))
+        rest = ".".join(str(p) for p in path[len(anchor) :])
+        return ".".join(part for part in (head, rest) if part)
 
     def error(self, path: Path_, message: str) -> SceneError:
-        key = ".".join(str(p) for p in path)
-        return SceneError(message, source=self.source, line=self.line_of(path), key=key)
+        return SceneError(message, source=self.source, line=self.line_of(path), key=self.key_of(path))
 
 
 def _construct(loader: _Loader, node: yaml.Node, path: Path_, located: Located) -> Any:

@@ -14,13 +14,9 @@ import numpy as np
 import pytest
 
 from fibrerun import load_scene, run_scene
-from fibrerun.observables import Jeffery, Orientation
+from fibrerun.observables import Jeffery, Orientation, chain_axis_ratio
 
 from ..conftest import TRIAL_1B, merged
-
-
-def chain_r_e(n):
-    return math.sqrt((n * n + 1) / 2.0)
 
 
 @pytest.mark.parametrize("n,k_el,dt", [(4, 1e4, 2e-5), (10, 1e4, 2e-5), (20, 1e5, 2e-5)])
@@ -28,13 +24,19 @@ def test_stiff_chain_period_is_jefferys(n, k_el, dt):
     scene = {"fibre": {"elements": n, "k_el": k_el, "Re_p": 0.005}, "start": "centred",
              "integrator": {"dt": dt}, "stop": {"angle_deg": 360.0}, "record": {"every": 0.05}}
     result = run_scene(load_scene(scene))
-    jeffery = Jeffery(chain_r_e(n))
+    jeffery = Jeffery(chain_axis_ratio(n))
     assert result.summary["TG"] == pytest.approx(jeffery.period, rel=2e-3)
     # phi(t) follows Eq. 1.4 once the start-up (a few C_tr / 6 pi) is over
     orientation = Orientation().compute(result.trajectory)
     shift = result.summary["t180"] - jeffery.crossing_time(180.0)
     late = orientation.t > 1.0
     assert np.max(np.abs(orientation.phi[late] - jeffery.phi(orientation.t[late] - shift))) < 1.5
+
+
+def test_chain_axis_ratio_reproduces_the_rigid_periods():
+    """N = 10 gives Yamamoto and Matsuoka's 45.53; N = 60 the listing's 266.7 for Trial 3(a)."""
+    assert Jeffery(chain_axis_ratio(10)).period == pytest.approx(45.53, abs=0.01)
+    assert Jeffery(chain_axis_ratio(60)).period == pytest.approx(266.7, abs=0.1)
 
 
 def test_fibre_at_rest_is_carried_by_the_fluid():

@@ -1,0 +1,206 @@
+"""Campaign files: a base scene, named trials and/or a sweep, expanded into validated jobs.
+
+```yaml
+name: series3
+description: Thesis Series 3, N = 60, k_el from 2e6 to 1e4
+base: {fibre: {...}, fluid: {...}, integrator: {scheme: thesis, dt: 1.0e-5}, ...}
+trials:                       # named overrides of the base (deep-merged)
+  3a: {fibre: {youngs_modulus: 2.0e6}, integrator: {dt: 2.0e-6}}
+sweep:                        # dotted keys; a list, {range: [start, stop, step]} (stop included),
+  fibre.wall_ratio: [0.0, 0.5]          # {linspace: [from, to, count]}, {logspace: [from, to, count]}
+sweep_mode: product           # or zip (all sweeps the same length)
+```
+
+Each trial is crossed with the sweep; with neither, the base is the one job. A job's id is
+the hash of its canonical validated scene and the model version, so ``1e-3`` and
+``0.001`` are the same job. Errors name the campaign file, the line and the key as it
+stands in the campaign (``trials.3a.fibre.youngs_modulus``).
+"""
+
+from __future__ import annotations
+
+import copy
+import hashlib
+import itertools
+import math
+import re
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from fibrerun.scenes.resolve import ResolvedScene, resolve_scene, validate_scene
+from fibrerun.scenes.yamlio import Located, SceneError, load_yaml_file
+
+TOP_KEYS = ("name", "description", "base", "trials", "sweep", "sweep_mode")
+NAME = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_.-]*$")
+
+
+@dataclass(frozen=True)
+class Job:
+    """One simulation of a campaign: its id, trial, swept values and resolved scene."""
+
+    id: str
+    trial: str
+    params: dict[str, Any]
+    resolved: ResolvedScene
+
+    @property
+    def cost(self) -> int:
+        """Estimated element-steps, for ordering and batching."""
+        return self.resolved.estimated_steps * self.resolved.elements
+
+
+@dataclass(frozen=True)
+class Campaign:
+    name: str
+    description: str
+    source: str
+    text: str
+    jobs: tuple[Job, ...]
+
+    @property
+    def hash(self) -> str:
+        return hashlib.sha256(self.text.encode()).hexdigest()[:16]
+
+
+def _sweep_values(located: Located, key: str, spec: Any) -> list:
+    path = ("sweep", key)
+    if isinstance(spec, list):
+        values = spec
+    elif isinstance(spec, dict) and len(spec) == 1 and next(iter(spec)) in ("range", "linspace", "logspace"):
+        kind, args = next(iter(spec.items()))
+        if not (isinstance(args, list) and len(args) == 3 and all(isinstance(a, (int, float)) and not isinstance(a, bool) for a in args)):
+            raise located.error(path + (kind,), f"{kind} takes three numbers, got {args!r}")
+        a, b, c = (float(v) for v in args)
+        if kind == "range":
+            if c == 0.0 or (b - a) / c < 0:
+                raise located.error(path + (kind,), f"range [start, stop, step] never reaches stop: {args!r}")
+            count = math.floor((b - a) / c + 1e-9) + 1
+            values = [a + i * c for i in range(count)]
+        else:
+            if c != int(c) or c < 1:
+                raise located.error(path + (kind,), f"the count must be a whole number >= 1, got {args[2]!r}")
+            if kind == "logspace" and (a <= 0 or b <= 0):
+                raise located.error(path + (kind,), f"logspace needs positive ends, got {args!r}")
+            values = list(np.geomspace(a, b, int(c)) if kind == "logspace" else np.linspace(a, b, int(c)))
+            values = [float(v) for v in values]
+    else:
+        raise located.error(path, "expected a list of values or {range|linspace|logspace: [a, b, c]}, "
+                                  f"got {type(spec).__name__}")
+    if not values:
+        raise located.error(path, "the sweep is empty")
+    if any(isinstance(v, (dict, list)) for v in values):
+        raise located.error(path, "sweep values must be plain values")
+    return values
+
+
+def _set_dotted(located: Located, scene: dict, key: str, value: Any) -> None:
+    parts = key.split(".")
+    node = scene
+    for i, part in enumerate(parts[:-1]):
+        child = node.setdefault(part, {})
+        if not isinstance(child, dict):
+            raise located.error(("sweep", key), f"cannot set {key}: {'.'.join(parts[: i + 1])} is {child!r}, not a mapping")
+        node = child
+    node[parts[-1]] = value
+
+
+def _deep_merge(base: dict, override: dict) -> dict:
+    out = copy.deepcopy(base)
+    for k, v in override.items():
+        out[k] = _deep_merge(out[k], v) if isinstance(v, dict) and isinstance(out.get(k), dict) else copy.deepcopy(v)
+    return out
+
+
+def _origin(located: Located, prefix: tuple, into: Located) -> None:
+    """Map the campaign's lines under ``prefix`` onto scene paths of ``into``."""
+    for path, line in located.lines.items():
+        if path[: len(prefix)] == prefix and len(path) > len(prefix):
+            into.lines[path[len(prefix) :]] = line
+            into.names[path[len(prefix) :]] = located.key_of(path)
+
+
+def expand(located: Located) -> Campaign:
+    """Validate a campaign file and expand it into jobs (validated, resolved scenes)."""
+    data = located.data
+    if not isinstance(data, dict):
+        raise located.error((), f"a campaign must be a mapping, got {type(data).__name__}")
+    for key in data:
+        if key not in TOP_KEYS:
+            raise located.error((key,), f"unknown key (allowed: {', '.join(TOP_KEYS)})")
+    for key in ("name", "base"):
+        if key not in data:
+            raise located.error((key,), "missing: this key is required")
+    name = data["name"]
+    if not isinstance(name, str) or not NAME.match(name):
+        raise located.error(("name",), f"expected a name of letters, digits, '_', '.', '-', got {name!r}")
+    description = data.get("description", "")
+    if not isinstance(description, str):
+        raise located.error(("description",), f"expected text, got {description!r}")
+    base = data["base"]
+    if not isinstance(base, dict):
+        raise located.error(("base",), f"expected a scene mapping, got {type(base).__name__}")
+    trials = data.get("trials")
+    if trials is None:
+        trials = {}
+        trial_names = ["base"]
+    elif not isinstance(trials, dict) or not trials:
+        raise located.error(("trials",), "expected a non-empty mapping of trial names to overrides")
+    else:
+        trial_names = list(trials)
+        for trial, override in trials.items():
+            if not isinstance(override, dict):
+                raise located.error(("trials", trial), f"expected a mapping of overrides, got {type(override).__name__}")
+    sweep = data.get("sweep") or {}
+    if "sweep" in data and (not isinstance(data["sweep"], dict) or not data["sweep"]):
+        raise located.error(("sweep",), "expected a non-empty mapping of dotted keys to values")
+    mode = data.get("sweep_mode", "product")
+    if mode not in ("product", "zip"):
+        raise located.error(("sweep_mode",), f"expected product or zip, got {mode!r}")
+    axes = {key: _sweep_values(located, str(key), spec) for key, spec in sweep.items()}
+    if mode == "zip" and len({len(v) for v in axes.values()}) > 1:
+        lengths = ", ".join(f"{k}: {len(v)}" for k, v in axes.items())
+        raise located.error(("sweep_mode",), f"zip needs sweeps of one length, got {lengths}")
+    combos = list(zip(*axes.values()) if mode == "zip" else itertools.product(*axes.values())) if axes else [()]
+
+    jobs: list[Job] = []
+    seen: dict[str, str] = {}
+    for trial in trial_names:
+        merged = _deep_merge(base, trials.get(trial, {}))
+        for combo in combos:
+            params = dict(zip(axes, combo))
+            scene = copy.deepcopy(merged)
+            at = Located(data=scene, source=located.source)
+            at.lines[()] = located.lines.get(("base",), 1)
+            at.names[()] = "base"
+            _origin(located, ("base",), at)
+            if trial in trials:
+                at.lines[()] = located.lines[("trials", trial)]
+                at.names[()] = f"trials.{trial}"
+                _origin(located, ("trials", trial), at)
+            for key, value in params.items():
+                _set_dotted(located, scene, key, value)
+                path = tuple(key.split("."))
+                at.lines[path] = located.lines[("sweep", key)]
+                at.names[path] = f"sweep.{key}"
+            resolved = resolve_scene(validate_scene(at))
+            label = trial + "".join(f" {k}={v:g}" if isinstance(v, float) else f" {k}={v}" for k, v in params.items())
+            if resolved.hash in seen:
+                where = ("sweep",) if params and trial == seen[resolved.hash].split(" ")[0] else ("trials", trial)
+                raise located.error(where, f"{label} is the same scene as {seen[resolved.hash]} (job {resolved.hash})")
+            seen[resolved.hash] = label
+            jobs.append(Job(id=resolved.hash, trial=trial, params=params, resolved=resolved))
+    return Campaign(name=name, description=description, source=located.source, text="", jobs=tuple(jobs))
+
+
+def load_campaign(path: str | Path) -> Campaign:
+    """Read, validate and expand a campaign file; errors are SceneError (file:line: key)."""
+    located = load_yaml_file(path)
+    campaign = expand(located)
+    text = Path(path).read_text(encoding="utf-8")
+    return Campaign(campaign.name, campaign.description, campaign.source, text, campaign.jobs)
+
+
+__all__ = ["Campaign", "Job", "SceneError", "expand", "load_campaign"]
