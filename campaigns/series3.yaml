@@ -12,7 +12,7 @@ base:
   effects: [drag, inertia, stretching, bending, no_slip]
   integrator: {scheme: thesis, dt: 2.0e-6}
   stop: {angle_deg: 360}
-  record: {every: 0.5}
+  record: {every: 0.1}
 trials:            # E = k_el eta G, so E in Pa equals k_el here
   3a: {fibre: {youngs_modulus: 2.0e6}, integrator: {dt: 2.0e-6}}
   3b: {fibre: {youngs_modulus: 1.0e6}, integrator: {dt: 5.0e-6}}

@@ -1,0 +1,23 @@
+name: bending
+description: >
+  The N = 10 bending series of Sec. 3.4 (Table 3.12): the Trial 1(c) set-up (cylinders, upward,
+  Re_p = 0.1, no angular correction, dt = 1e-5) with k_el = E / (eta G) from 50 to 10 000; TG is
+  compared with the rigid 45.6 and against both bending numbers (Eqs. 3.42, 3.43; Fig. 3.25).
+  Table 3.13 (N = 60) comes from Series 3.
+base:
+  fibre: {elements: 10, outer_radius: 1.0e-4, wall_ratio: 0.0, wall_density: 1000.0,
+          youngs_modulus: 100.0, inertia: cylinder}
+  fluid: {viscosity: 1.0e-3, density: 1000.0, shear_rate: 10.0}
+  start: upward
+  effects: [drag, inertia, stretching, bending, no_slip]
+  integrator: {scheme: thesis, dt: 1.0e-5}
+  stop: {angle_deg: 360}
+trials:            # E = k_el eta G = k_el / 100 Pa here
+  k50: {fibre: {youngs_modulus: 0.5}}
+  k100: {fibre: {youngs_modulus: 1.0}}
+  k200: {fibre: {youngs_modulus: 2.0}}
+  k500: {fibre: {youngs_modulus: 5.0}}
+  k1000: {fibre: {youngs_modulus: 10.0}}
+  k2000: {fibre: {youngs_modulus: 20.0}}
+  k4000: {fibre: {youngs_modulus: 40.0}}
+  k10000: {fibre: {youngs_modulus: 100.0}}

@@ -1,0 +1,25 @@
+name: series2
+description: >
+  Thesis Series 2 (Appendix E, Table E.15): the Trial 1(c) set-up (N = 10, cylinders, upward,
+  a_o = 100 um, G = 10 1/s, E = 100 Pa) with Re_p = a_o^2 rho_fw G / eta from 0.001 to 1 set by the
+  wall density (10 to 10 000 kg/m^3). 2(a)-2(f) use the angular correction (with the listing's
+  tridiagonal routine, as the thesis ran it); 2(g)-2(i) do without. C_rot uses the wall density
+  (Appendix A), the only choice that reproduces the table.
+base:
+  fibre: {elements: 10, outer_radius: 1.0e-4, wall_ratio: 0.0, wall_density: 1000.0,
+          youngs_modulus: 100.0, inertia: cylinder}
+  fluid: {viscosity: 1.0e-3, density: 1000.0, shear_rate: 10.0}
+  start: upward
+  effects: [drag, inertia, stretching, bending, no_slip, angular_correction]
+  integrator: {scheme: thesis, dt: 1.0e-5, tridiagonal: listing}
+  stop: {angle_deg: 360}
+trials:
+  2a: {fibre: {wall_density: 10.0}}
+  2b: {fibre: {wall_density: 100.0}}
+  2c: {fibre: {wall_density: 1000.0}}
+  2d: {fibre: {wall_density: 1500.0}}
+  2e: {fibre: {wall_density: 3000.0}}
+  2f: {fibre: {wall_density: 10000.0}}
+  2g: {fibre: {wall_density: 10.0}, effects: [drag, inertia, stretching, bending, no_slip], integrator: {tridiagonal: exact}}
+  2h: {fibre: {wall_density: 1000.0}, effects: [drag, inertia, stretching, bending, no_slip], integrator: {tridiagonal: exact}}
+  2i: {fibre: {wall_density: 10000.0}, effects: [drag, inertia, stretching, bending, no_slip], integrator: {tridiagonal: exact}}
