@@ -4,7 +4,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed-stamp
 
-.PHONY: setup run test test-slow bench clean
+.PHONY: setup run test test-slow bench report clean
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -24,6 +24,10 @@ test: $(STAMP)
 
 test-slow: $(STAMP)
 	$(BIN)/python -m pytest -m slow
+
+## The thesis reproduced: runs what is not yet computed, then writes reports/thesis.{md,html} and figures.
+report: $(STAMP)
+	$(BIN)/fibrerun report
 
 bench: $(STAMP)
 	$(BIN)/python benchmarks/bench_kernels.py

@@ -11,7 +11,7 @@ base:
   start: upward
   effects: [drag, inertia, stretching, bending, no_slip]
   integrator: {scheme: thesis, dt: 1.0e-5}
-  stop: {angle_deg: 360}
+  stop: {angle_deg: 720}   # two turns: the second-turn period is evidence where the first is irregular
 trials:            # E = k_el eta G = k_el / 100 Pa here
   k50: {fibre: {youngs_modulus: 0.5}}
   k100: {fibre: {youngs_modulus: 1.0}}

@@ -3,7 +3,8 @@
 - ``fibrerun run SCENE.yaml [--json] [--out DIR]`` runs one scene;
 - ``fibrerun campaign FILE [--dry-run] [--workers N] [--scheduler ADDRESS] [--out DIR] [--force]``
   runs a campaign on dask;
-- ``fibrerun status DIR`` summarises a results folder.
+- ``fibrerun status DIR`` summarises a results folder;
+- ``fibrerun report`` runs the thesis campaigns (what is not yet computed) and builds the report.
 
 Exit status: 0 all ok, 1 a run diverged or failed, 2 bad input, 130 interrupted.
 """
@@ -147,6 +148,26 @@ def _cmd_status(args) -> int:
     return EXIT_OK
 
 
+def _cmd_report(args) -> int:
+    import time
+
+    from fibrerun.reports.thesis import MissingResults, build
+    from fibrerun.scenes import SceneError
+
+    tic = time.perf_counter()
+    try:
+        files, _ = build(Path(args.campaigns), Path(args.results), Path(args.out), run=not args.no_run,
+                         workers=args.workers, progress=not args.no_progress)
+    except SceneError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    except MissingResults as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return EXIT_FAILED
+    print(f"wrote {files[0]}, {files[1]} and {len(files) - 2} figures in {time.perf_counter() - tic:.0f} s")
+    return EXIT_OK
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="fibrerun", description="Flexible fibres tumbling in shear flow (Wherrett 1996).")
     parser.add_argument("--version", action="version", version=f"fibrerun {__import__('fibrerun').__version__}")
@@ -170,6 +191,14 @@ def build_parser() -> argparse.ArgumentParser:
     status = sub.add_parser("status", help="summarise a campaign's results folder")
     status.add_argument("dir", help="results folder")
     status.set_defaults(handler=_cmd_status)
+    report = sub.add_parser("report", help="run the thesis campaigns (what is missing) and build reports/thesis.md, .html")
+    report.add_argument("--campaigns", default="campaigns", help="folder of the thesis campaign files")
+    report.add_argument("--results", default="results", help="results root (one folder per campaign)")
+    report.add_argument("--out", default="reports", help="where thesis.md, thesis.html and figures/ go")
+    report.add_argument("--no-run", action="store_true", help="build from the results there are; run nothing")
+    report.add_argument("--workers", type=int, default=None)
+    report.add_argument("--no-progress", action="store_true")
+    report.set_defaults(handler=_cmd_report)
     return parser
 
 

@@ -149,6 +149,7 @@ def expand(located: Located) -> Campaign:
     elif not isinstance(trials, dict) or not trials:
         raise located.error(("trials",), "expected a non-empty mapping of trial names to overrides")
     else:
+        trials = {str(name): override for name, override in trials.items()}
         trial_names = list(trials)
         for trial, override in trials.items():
             if not isinstance(override, dict):

@@ -82,16 +82,16 @@ def _construct(loader: _Loader, node: yaml.Node, path: Path_, located: Located) 
             key = loader.construct_object(key_node)
             if not isinstance(key, (str, int, float, bool)):
                 raise located.error(path, f"a key must be a plain value, got {type(key).__name__}")
-            key = str(key)
-            if key in out:
+            name = str(key)  # paths and messages use the text of the key; the data keeps its type
+            if key in out or name in map(str, out):
                 raise SceneError(
-                    f"duplicate key (first at line {located.lines[path + (key,)]})",
+                    f"duplicate key (first at line {located.lines[path + (name,)]})",
                     source=located.source,
                     line=key_node.start_mark.line + 1,
-                    key=".".join(str(p) for p in path + (key,)),
+                    key=".".join(str(p) for p in path + (name,)),
                 )
-            located.lines[path + (key,)] = key_node.start_mark.line + 1
-            out[key] = _construct(loader, value_node, path + (key,), located)
+            located.lines[path + (name,)] = key_node.start_mark.line + 1
+            out[key] = _construct(loader, value_node, path + (name,), located)
         return out
     if isinstance(node, yaml.SequenceNode):
         return [_construct(loader, item, path + (i,), located) for i, item in enumerate(node.value)]
