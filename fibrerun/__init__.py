@@ -10,12 +10,14 @@ MODEL_VERSION = "1"
 
 from fibrerun.scenes import SceneError, load_scene, resolve_scene  # noqa: E402
 from fibrerun.simulation import NumericalInstability, RunResult, run_scene  # noqa: E402
+from fibrerun.stability import StabilityWarning  # noqa: E402
 
 __all__ = [
     "MODEL_VERSION",
     "NumericalInstability",
     "RunResult",
     "SceneError",
+    "StabilityWarning",
     "__version__",
     "load_scene",
     "resolve_scene",

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import math
 import time
+import warnings
 from dataclasses import dataclass, field
 from typing import Any, NamedTuple
 
@@ -25,7 +26,10 @@ from fibrerun.kernels.guard import (
     STRAIN_MAX,
     STRAIN_MIN,
 )
-from fibrerun.kernels.thesis import DIVERGED, N_WORK, STOPPED, THETA, X, Y, StepConstants, make_thesis_advance
+from fibrerun.kernels.implicit import SINGULAR, make_implicit_advance, system_shape
+from fibrerun.kernels.stepping import DIVERGED, STOPPED, StepConstants
+from fibrerun.kernels.thesis import N_STATE, N_WORK, THETA, X, Y, make_thesis_advance
+from fibrerun.stability import StabilityWarning
 from fibrerun.observables.orientation import crossing_summary
 from fibrerun.observables.translation import centroid_lag
 from fibrerun.scenes.resolve import ResolvedScene
@@ -104,26 +108,27 @@ class RunResult:
 
 
 def _advance_kernel(resolved: ResolvedScene):
-    effects = resolved.effects
-    return make_thesis_advance(
-        "drag" in effects,
-        "stretching" in effects,
-        "bending" in effects,
-        "no_slip" in effects,
-        "angular_correction" in effects,
-        resolved.scene.integrator.tridiagonal == "listing",
-    )
+    """The compiled kernel for the scene's scheme and effects."""
+    e = resolved.effects
+    scheme = resolved.scene.integrator.scheme
+    if scheme == "thesis":
+        return make_thesis_advance("drag" in e, "stretching" in e, "bending" in e, "no_slip" in e,
+                                   "angular_correction" in e, resolved.scene.integrator.tridiagonal == "listing")
+    return make_implicit_advance(scheme == "li-bdf2", "drag" in e, "inertia" in e, "stretching" in e,
+                                 "inextensible" in e, "bending" in e, "no_slip" in e, "angular_correction" in e)
 
 
 class KernelArgs(NamedTuple):
     """The arguments of an advance kernel but ``n_steps``, in order (see ``make_thesis_advance``)."""
 
     state: np.ndarray
+    history: np.ndarray
     ks: np.ndarray
     kb: np.ndarray
     alpha: np.ndarray
     npi: np.ndarray
     work: np.ndarray
+    system: np.ndarray
     consts: StepConstants
     orient: np.ndarray
     counters: np.ndarray
@@ -154,17 +159,27 @@ def _kernel_args(resolved: ResolvedScene) -> KernelArgs:
     state, alpha, npi = resolved.initial_state()
     ks, kb = resolved.bond_constants()
     orient = np.array([state[X, -1] - state[X, 0], state[Y, -1] - state[Y, 0]])
-    counters = np.array([0, math.floor(resolved.scene.start.tilt_deg / 90.0)], dtype=np.int64)
+    counters = np.array([0, math.floor(resolved.scene.start.tilt_deg / 90.0), 0], dtype=np.int64)
     crossing_t = np.full(_crossing_slots(resolved), np.nan)
     extremes = np.zeros(N_EXTREMES)
     extremes[STRAIN_MIN], extremes[STRAIN_MAX] = math.inf, -math.inf
-    return KernelArgs(state, ks, kb, alpha, npi, np.zeros((N_WORK, n + 1)), resolved.step_constants(), orient,
-                      counters, crossing_t, np.full_like(crossing_t, np.nan), extremes, np.zeros(5))
+    implicit = resolved.scene.integrator.scheme != "thesis"
+    system = np.zeros(system_shape(n, "inextensible" in resolved.effects) if implicit else (1, 1))
+    history = np.zeros((N_STATE, n) if implicit else (1, 1))
+    return KernelArgs(state, history, ks, kb, alpha, npi, np.zeros((N_WORK, n + 1)), system, resolved.step_constants(),
+                      orient, counters, crossing_t, np.full_like(crossing_t, np.nan), extremes, np.zeros(5))
 
 
 def run_scene(resolved: ResolvedScene) -> RunResult:
-    """Simulate a resolved scene to its stop; a divergence is a result, not an exception."""
+    """Simulate a resolved scene to its stop; a divergence is a result, not an exception.
+
+    An explicit time step above the scheme's stability bound is warned about
+    (``StabilityWarning``) before the run.
+    """
     n = resolved.elements
+    if resolved.stable_dt is not None and resolved.dt > resolved.stable_dt:
+        warnings.warn(f"dt = {resolved.dt:.3g} is above the thesis scheme's stable step, about {resolved.stable_dt:.3g} "
+                      f"(fibrerun.stability); expect a divergence", StabilityWarning, stacklevel=2)
     compile_s = compile_kernel(resolved)
     advance = _advance_kernel(resolved)
     args = _kernel_args(resolved)
@@ -192,7 +207,7 @@ def run_scene(resolved: ResolvedScene) -> RunResult:
     t_final = steps * resolved.dt
     instability = None
     if code == DIVERGED:
-        quantity = "bond strain" if failure[4] == BOND_STRAIN else "non-finite state"
+        quantity = {BOND_STRAIN: "bond strain", SINGULAR: "singular implicit system"}.get(failure[4], "non-finite state")
         instability = NumericalInstability(float(failure[0]), int(failure[1]), int(failure[2]), quantity, float(failure[3]))
     trajectory = None
     if record:

@@ -19,14 +19,13 @@ from fibrerun._jit import kernel
 
 
 @kernel
-def angular_correction(x, y, theta, w, alpha, npi, tg, kg, dt, pi):
-    """Update alpha/npi (padded) and subtract the correction's angular velocity from w.
+def correction_torques(x, y, theta, alpha, npi, tg, gain, pi):
+    """Update alpha/npi (padded) and set ``tg[k] = gain (theta_k + theta_k-1 - 2 alpha_k)``.
 
-    ``kg = k_b1 / C_rot``; ``pi`` is the value of pi in use (the listing's 3.14159 or
-    math.pi). Uses the positions and angles at the start of the step, as the listing.
+    With ``gain = k_b1`` this is the correction torque; the thesis scheme takes
+    ``gain = k_b1 / C_rot``, an angular acceleration.
     """
-    n = x.size
-    for k in range(1, n):
+    for k in range(1, x.size):
         dx = x[k] - x[k - 1]
         dy = y[k] - y[k - 1]
         previous = alpha[k]
@@ -38,8 +37,17 @@ def angular_correction(x, y, theta, w, alpha, npi, tg, kg, dt, pi):
             a -= pi
             npi[k] += 1
         alpha[k] = a
-        tg[k] = kg * (theta[k] + theta[k - 1] - 2.0 * a)
-    for i in range(n):
+        tg[k] = gain * (theta[k] + theta[k - 1] - 2.0 * a)
+
+
+@kernel
+def angular_correction(x, y, theta, w, alpha, npi, tg, kg, dt, pi):
+    """The listing's correction: subtract ``(t^g_i + t^g_i+1) dt`` from w, ``kg = k_b1 / C_rot``.
+
+    Uses the positions and angles at the start of the step, as the listing.
+    """
+    correction_torques(x, y, theta, alpha, npi, tg, kg, pi)
+    for i in range(x.size):
         w[i] -= (tg[i] + tg[i + 1]) * dt
 
 

@@ -19,15 +19,13 @@ off, and the on-disk cache keeps one entry per combination.
 from __future__ import annotations
 
 import functools
-from typing import NamedTuple
 
 from fibrerun._jit import kernel
 from fibrerun.kernels.correction import angular_correction
 from fibrerun.kernels.forces import bending_torques, explicit_velocity_update, spring_forces
-from fibrerun.kernels.geometry import bond_frames, chord_deflection
-from fibrerun.kernels.guard import check_and_record
+from fibrerun.kernels.geometry import bond_frames
 from fibrerun.kernels.noslip import apply_tangential_impulse, noslip_system
-from fibrerun.kernels.orientation import track_quarters, unwrapped_orientation
+from fibrerun.kernels.stepping import RUNNING, after_step
 from fibrerun.kernels.tridiagonal import solve_exact, solve_listing
 
 # Rows of the state array (6, N).
@@ -38,30 +36,6 @@ N_STATE = 6
 NX, NY, LENGTH, FS, TB, FT, TG, SUB, DIAG, SUP, U0, V0, W0 = range(13)
 N_WORK = 13
 
-# Return codes of an advance kernel.
-RUNNING = 0
-STOPPED = 1
-DIVERGED = 2
-
-
-class StepConstants(NamedTuple):
-    """Scalars of one run, cast to float64/int64 so each kernel compiles once."""
-
-    dt: float
-    inv_ctr: float
-    inv_crot: float
-    dt_ctr: float
-    dt_crot: float
-    drag_t: float  # 6 pi
-    drag_r: float  # 8 pi
-    kg: float  # k_b1 / C_rot, the angular-correction gain
-    pi: float
-    max_abs_strain: float
-    t_settled: float  # end of the start-up transient (10 relaxation times)
-    stop_angle: float  # degrees; inf for none
-    stop_quarters: int  # floor(stop_angle / 90)
-    monitor_every: int  # steps between guard checks
-
 
 @functools.cache
 def make_thesis_advance(
@@ -69,15 +43,17 @@ def make_thesis_advance(
 ):
     """Compile the thesis-scheme advance kernel for one combination of effects.
 
-    The kernel ``advance(state, ks, kb, alpha, npi, work, c, orient, counters, crossing_t,
-    crossing_defl, extremes, failure, n_steps)`` takes at most ``n_steps`` steps and
-    returns RUNNING, STOPPED (phi reached ``c.stop_angle``) or DIVERGED (the guard fired).
-    ``ks``, ``kb``, ``alpha``, ``npi`` are padded per-bond arrays; ``counters`` is
-    ``[step, quarter turns]``.
+    The kernel ``advance(state, history, ks, kb, alpha, npi, work, system, c, orient, counters,
+    crossing_t, crossing_defl, extremes, failure, n_steps)`` takes at most ``n_steps`` steps
+    and returns RUNNING, STOPPED (phi reached ``c.stop_angle``) or DIVERGED (the guard
+    fired). ``ks``, ``kb``, ``alpha``, ``npi`` are padded per-bond arrays; ``counters`` is
+    ``[step, quarter turns, steps of history]``. ``history`` and ``system`` serve the
+    implicit schemes and are not used here.
     """
 
     @kernel
-    def advance(state, ks, kb, alpha, npi, work, c, orient, counters, crossing_t, crossing_defl, extremes, failure, n_steps):
+    def advance(state, history, ks, kb, alpha, npi, work, system, c, orient, counters, crossing_t, crossing_defl,
+                extremes, failure, n_steps):
         x = state[X]
         y = state[Y]
         theta = state[THETA]
@@ -124,18 +100,9 @@ def make_thesis_advance(
                 x[i] += (u0[i] + u[i]) * half_dt
                 y[i] += (v0[i] + v[i]) * half_dt
                 theta[i] += (w0[i] + w[i]) * half_dt
-            counters[0] += 1
-            t = counters[0] * c.dt
-            ex = x[n - 1] - x[0]
-            ey = y[n - 1] - y[0]
-            first = track_quarters(ex, ey, t, c.dt, orient, counters, crossing_t)
-            if first > 0:
-                crossing_defl[first - 1] = chord_deflection(x, y)
-            if counters[1] >= c.stop_quarters and unwrapped_orientation(ex, ey, counters[1]) >= c.stop_angle:
-                return STOPPED
-            if counters[0] % c.monitor_every == 0:
-                if check_and_record(x, y, theta, u, v, w, t, counters[0], c.max_abs_strain, c.t_settled, counters[1] >= 1, extremes, failure):
-                    return DIVERGED
+            code = after_step(x, y, theta, u, v, w, c, orient, counters, crossing_t, crossing_defl, extremes, failure)
+            if code != RUNNING:
+                return code
         return RUNNING
 
     return advance

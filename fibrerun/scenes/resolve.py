@@ -17,11 +17,13 @@ from pydantic import BaseModel, ValidationError
 
 from fibrerun import MODEL_VERSION
 from fibrerun.kernels.correction import bond_angle_branch
-from fibrerun.kernels.thesis import N_STATE, THETA, X, Y, StepConstants
+from fibrerun.kernels.stepping import StepConstants
+from fibrerun.kernels.thesis import N_STATE, THETA, X, Y
 from fibrerun.observables.bending import bending_numbers
 from fibrerun.observables.jeffery import Jeffery, chain_axis_ratio
 from fibrerun.physics import LISTING_PI, ElementConstants, Groups, element_constants, groups_from_physical
 from fibrerun.scenes.schema import At, Scene
+from fibrerun.stability import auto_dt, explicit_bounds
 from fibrerun.scenes.yamlio import Located, SceneError, load_yaml_file, load_yaml_text
 
 MONITOR_INTERVAL = 0.005
@@ -43,9 +45,28 @@ def _model_at(path: tuple) -> type[BaseModel] | None:
     return model if isinstance(model, type) and issubclass(model, BaseModel) else None
 
 
+def _data_path(data: Any, loc: tuple) -> tuple:
+    """``loc`` without pydantic's union-member tags: the parts that are keys of the data
+    (and a final missing key)."""
+    path, node = [], data
+    for i, part in enumerate(loc):
+        if isinstance(node, dict) and part in node:
+            node = node[part]
+            path.append(part)
+        elif isinstance(node, list) and isinstance(part, int) and part < len(node):
+            node = node[part]
+            path.append(part)
+        elif i == len(loc) - 1 and isinstance(node, dict):
+            path.append(part)
+    return tuple(path)
+
+
 def _located_error(located: Located, exc: ValidationError, prefix: tuple = ()) -> SceneError:
     err = exc.errors()[0]
-    loc = prefix + tuple(err["loc"])
+    data = located.data
+    for part in prefix:
+        data = data[part]
+    loc = prefix + _data_path(data, tuple(err["loc"]))
     error = err.get("ctx", {}).get("error")
     message = err["msg"].removeprefix("Value error, ")
     if isinstance(error, At):
@@ -108,9 +129,18 @@ class ResolvedScene:
     def effects(self) -> frozenset[str]:
         return frozenset(self.scene.effects)
 
-    @property
+    @cached_property
     def dt(self) -> float:
-        return float(self.scene.integrator.dt)
+        """The time step: as given, or the scheme's safe step for ``dt: auto``."""
+        dt = self.scene.integrator.dt
+        return auto_dt(self.scene.integrator.scheme, self.constants, self.effects) if dt == "auto" else float(dt)
+
+    @cached_property
+    def stable_dt(self) -> float | None:
+        """The explicit scheme's stability bound (None for the implicit schemes)."""
+        if self.scene.integrator.scheme != "thesis":
+            return None
+        return min(explicit_bounds(self.constants, self.effects).values(), default=None)
 
     @property
     def t_end(self) -> float:
@@ -173,12 +203,15 @@ class ResolvedScene:
         stop_angle = math.inf if stop_angle is None else float(stop_angle)
         return StepConstants(
             dt=dt,
+            c_tr=float(c.C_tr),
+            c_rot=float(c.C_rot),
             inv_ctr=1.0 / c.C_tr,
             inv_crot=1.0 / c.C_rot,
             dt_ctr=dt / c.C_tr,
             dt_crot=dt / c.C_rot,
             drag_t=6.0 * c.pi,
             drag_r=8.0 * c.pi,
+            kb1=float(c.k_b),
             kg=c.k_b / c.C_rot,
             pi=float(c.pi),
             max_abs_strain=float(self.scene.guard.max_abs_strain),
@@ -202,6 +235,7 @@ class ResolvedScene:
             "k_s": c.k_s,
             "k_b": c.k_b,
             **self.bending_numbers,
+            "stable_dt": self.stable_dt,
         }
 
 

@@ -26,12 +26,14 @@ from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, model_valida
 Positive = Annotated[float, Field(gt=0.0, allow_inf_nan=False)]
 Finite = Annotated[float, Field(allow_inf_nan=False)]
 
-EFFECTS = ("drag", "inertia", "stretching", "bending", "no_slip", "angular_correction")
+EFFECTS = ("drag", "inertia", "stretching", "inextensible", "bending", "no_slip", "angular_correction")
 """Effects a scene may call for:
 
 - ``drag``: Stokes drag and torque of the fluid on each element (Eqs. 2.20, 2.21);
 - ``inertia``: element mass and moment of inertia (C_tr, C_rot; Eqs. 2.22, 2.23);
 - ``stretching``: the axial bond springs (Eq. 2.9);
+- ``inextensible``: instead of springs, a constraint holding every bond at rest length
+  (Sec. 3.5, Ch. 4), solved with the no-slip forces (implicit schemes);
 - ``bending``: bending torques between neighbours (Eq. 2.12);
 - ``no_slip``: the tangential no-slip impulse at each contact (Eq. 2.24, App. D);
 - ``angular_correction``: the rolling-contact correction torque (Eq. 2.26).
@@ -132,12 +134,23 @@ def _start_shorthand(value):
 
 
 class Integrator(_Strict):
-    """Time stepping. ``thesis`` is the listing's explicit scheme; ``tridiagonal``
-    chooses an exact Thomas solve or the printed (inexact) subroutine."""
+    """Time stepping.
 
-    scheme: Literal["thesis"] = "thesis"
-    dt: Annotated[float, Field(gt=0.0, le=1.0)]
+    ``thesis`` is the listing's explicit scheme (``tridiagonal``: an exact Thomas solve or
+    the printed, inexact subroutine); ``li-euler`` and ``li-bdf2`` are linearly implicit,
+    first and second order, with the no-slip condition exact. ``dt: auto`` picks a safe
+    step (``fibrerun.stability``).
+    """
+
+    scheme: Literal["thesis", "li-euler", "li-bdf2"] = "thesis"
+    dt: Annotated[float, Field(gt=0.0, le=1.0)] | Literal["auto"]
     tridiagonal: Literal["exact", "listing"] = "exact"
+
+    @model_validator(mode="after")
+    def _solver_for_thesis(self) -> Integrator:
+        if self.tridiagonal == "listing" and self.scheme != "thesis":
+            raise At("tridiagonal", "the listing's tridiagonal routine belongs to the thesis scheme")
+        return self
 
 
 class Stop(_Strict):
@@ -201,8 +214,16 @@ class Scene(_Strict):
             raise At("fluid", "missing: a dimensional fibre needs a fluid section (viscosity, density, shear_rate)")
         if not self.fibre.dimensional and self.fluid is not None:
             raise At("fluid", "a fibre given by its groups (k_el, Re_p) takes no fluid section")
-        if self.integrator.scheme == "thesis" and "inertia" not in self.effects:
-            raise At("effects", "the thesis scheme integrates inertia explicitly and needs the inertia effect")
+        explicit = self.integrator.scheme == "thesis"
+        if explicit and "inertia" not in self.effects:
+            raise At("effects", "the thesis scheme integrates inertia explicitly and needs the inertia effect "
+                                "(the overdamped limit runs with li-euler or li-bdf2)")
+        if "inertia" not in self.effects and "drag" not in self.effects:
+            raise At("effects", "without inertia and drag nothing sets the velocities")
+        if "inextensible" in self.effects and "stretching" in self.effects:
+            raise At("effects", "bonds are springs (stretching) or constrained (inextensible), not both")
+        if "inextensible" in self.effects and explicit:
+            raise At("effects", "inextensible bonds need an implicit scheme (li-euler or li-bdf2)")
         for i, kink in enumerate(self.fibre.kinks):
             bond = round(kink.at * self.fibre.elements)
             if not 1 <= bond <= self.fibre.elements - 1:

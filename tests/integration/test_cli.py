@@ -60,6 +60,7 @@ def test_missing_file_and_bad_usage_exit_2(tmp_path, capsys):
     assert main(["frobnicate"]) == 2
 
 
+@pytest.mark.filterwarnings("ignore::fibrerun.StabilityWarning")
 def test_divergence_exits_1(tmp_path, capsys):
     path = tmp_path / "blowup.yaml"
     path.write_text(yaml.safe_dump({"fibre": {"elements": 60, "k_el": 2e6, "Re_p": 0.15},

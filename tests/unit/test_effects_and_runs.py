@@ -8,9 +8,9 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from fibrerun import load_scene, run_scene
-from fibrerun.kernels.thesis import N_WORK, THETA, U, V, W, X, Y, make_thesis_advance
-from fibrerun.simulation import _advance_kernel
+from fibrerun import StabilityWarning, load_scene, run_scene
+from fibrerun.kernels.thesis import THETA, U, V, W, X, Y, make_thesis_advance
+from fibrerun.simulation import _advance_kernel, _kernel_args
 
 from ..conftest import TRIAL_1B, merged
 
@@ -22,17 +22,14 @@ def one_step(effects, seed=0, n=8):
     resolved = load_scene(merged(TRIAL_1B, fibre={"elements": n}, effects=effects, stop={"t_end": 1.0},
                                  integrator={"dt": 1e-3}))
     rng = np.random.default_rng(seed)
-    state, alpha, npi = resolved.initial_state()
+    args = _kernel_args(resolved)
+    state = args.state
     state[X] += rng.uniform(-0.2, 0.2, n)
     state[Y] += rng.uniform(-0.1, 0.1, n)
     state[THETA] += rng.uniform(-0.1, 0.1, n)
     state[[U, V, W]] = rng.normal(size=(3, n))
     before = state.copy()
-    ks, kb = resolved.bond_constants()
-    counters = np.array([0, 0], dtype=np.int64)
-    _advance_kernel(resolved)(state, ks, kb, alpha, npi, np.zeros((N_WORK, n + 1)), resolved.step_constants(),
-                              np.array([0.0, 1.0]), counters, np.full(4, np.nan), np.full(4, np.nan),
-                              np.zeros(5), np.zeros(5), 1)
+    _advance_kernel(resolved)(*args, 1)
     return before, state, resolved
 
 
@@ -105,10 +102,11 @@ def test_runs_are_bit_for_bit_reproducible_and_type_stable():
 
 
 def test_a_blow_up_is_a_recorded_divergence():
-    """Trial 3(a)'s stiffness at 50 times its stable step: the spring mode explodes."""
+    """Trial 3(a)'s stiffness at 33 times its stable step: warned of, then the spring mode explodes."""
     scene = {"fibre": {"elements": 60, "k_el": 2e6, "Re_p": 0.15}, "integrator": {"dt": 1e-4},
              "stop": {"angle_deg": 360.0}}
-    result = run_scene(load_scene(scene))
+    with pytest.warns(StabilityWarning, match="above the thesis scheme's stable step"):
+        result = run_scene(load_scene(scene))
     s = result.summary
     assert s["status"] == "diverged" and s["stop_reason"] == "diverged"
     err = result.instability
@@ -133,6 +131,7 @@ def test_tilted_starts_cross_absolute_angles(tilt):
     assert s["t360"] - s["t180"] == pytest.approx(22.76, rel=5e-3)  # half a period, whatever the start
 
 
+@pytest.mark.filterwarnings("ignore::fibrerun.StabilityWarning")  # dt up to 3x the bound, on purpose
 @settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(n=st.integers(3, 24), log_k=st.floats(2.0, 5.0), re_p=st.floats(0.005, 1.0), tilt=st.floats(-80, 80),
        dt_factor=st.floats(0.05, 3.0))

@@ -1,0 +1,199 @@
+"""Linearly implicit schemes: ``li-euler`` and ``li-bdf2`` (the same model as the thesis).
+
+Each step solves one banded saddle-point system for the new velocities V and the contact
+forces: drag, springs and bending are taken implicitly, linearised about the predicted
+positions r* (Newton's first iterate), and the tangential no-slip condition (Eq. 2.24) is
+imposed exactly on the new velocities. With the ``inextensible`` effect the bond springs
+are replaced by a constraint holding every bond at length 2 (Sec. 3.5, Ch. 4), solved in
+the same system. Without ``inertia`` the scheme integrates the overdamped limit.
+
+For element i (dimensionless, Eqs. 2.27-2.29), with ``hh`` the position coupling and
+``gamma`` the inertia weight (li-euler: h, 1; li-bdf2: 2h/3, 3/2):
+
+    (gamma C_tr / h + 6 pi) u_i - 6 pi hh v_i - hh (J V)_x,i - (B f)_x,i = inertia + 6 pi y*_i + F^s_x,i(r*)
+    (gamma C_tr / h + 6 pi) v_i           - hh (J V)_y,i - (B f)_y,i = inertia + F^s_y,i(r*)
+    (gamma C_rot / h + 8 pi) w_i          - hh (K w)_i   - (B f)_w,i = inertia - 4 pi + T^b_i(theta*) - T^g_i
+    G V = 0 (no slip), and with inextensible bonds n . (V_k - V_k-1) = (2 - l*_k) / hh
+
+J is the spring Jacobian, K the bending one, B the contact force map and G = -B^T.
+Unknowns are ordered per element, [u, v, w, f_t (, f_n)], so the matrix is banded with
+S + 2 sub- and super-diagonals (stride S = 4, or 5 with the axial constraint): O(N) work.
+Positions follow as r = r* + hh V, with r* = r_n (li-euler) or (4 r_n - r_n-1) / 3 (li-bdf2,
+whose first step is li-euler). The no-slip condition and its force map use the bond normals
+at the predicted end-of-step positions, r_n (li-euler) or 2 r_n - r_n-1 (li-bdf2): normals
+taken at r* would be O(h) off the end of the step and cost li-bdf2 its second order.
+"""
+
+from __future__ import annotations
+
+import functools
+
+from fibrerun._jit import kernel
+from fibrerun.kernels.banded import band_add, solve_banded
+from fibrerun.kernels.correction import correction_torques
+from fibrerun.kernels.geometry import bond_frames
+from fibrerun.kernels.stepping import DIVERGED, RUNNING, after_step
+from fibrerun.kernels.thesis import LENGTH, NX, NY, TG
+
+# Work rows used here beyond the thesis scheme's: predicted positions and angles, and the
+# frames of the predicted end-of-step positions, about which the no-slip condition is linearised.
+XS, YS, THS, CX, CY, CLEN = 7, 8, 9, 10, 11, 12
+PX, PY = 3, 4  # predicted end-of-step positions (rows the thesis scheme uses for forces)
+SINGULAR = 3.0  # failure quantity: the linear system could not be solved
+
+
+def stride(inextensible: bool) -> int:
+    """Unknowns per element: u, v, w, the tangential force, and the axial one if constrained."""
+    return 5 if inextensible else 4
+
+
+def system_shape(elements: int, inextensible: bool) -> tuple[int, int]:
+    """Shape of the array holding the band (3 kl + 1 columns) and the right-hand side."""
+    s = stride(inextensible)
+    kl = s + 2
+    return s * elements, 3 * kl + 2
+
+
+@functools.cache
+def make_implicit_advance(bdf2: bool, drag: bool, inertia: bool, stretching: bool, inextensible: bool,
+                          bending: bool, no_slip: bool, correction: bool):
+    """Compile a linearly implicit advance kernel for one combination of effects (same
+    signature and return codes as ``make_thesis_advance``)."""
+    S = stride(inextensible)
+    KL = S + 2
+    WIDTH = 3 * KL + 1
+
+    @kernel
+    def advance(state, history, ks, kb, alpha, npi, work, system, c, orient, counters, crossing_t, crossing_defl,
+                extremes, failure, n_steps):
+        x, y, theta, u, v, w = state[0], state[1], state[2], state[3], state[4], state[5]
+        n = x.size
+        nu = S * n - (S - 3)
+        ab = system[:nu, :WIDTH]
+        rhs = system[:nu, WIDTH]
+        nx, ny, length, tg = work[NX], work[NY], work[LENGTH], work[TG]
+        xs, ys, ths = work[XS], work[YS], work[THS]
+        cx, cy, clen = work[CX], work[CY], work[CLEN]
+        h = c.dt
+        dt_ = c.drag_t if drag else 0.0
+        dr_ = c.drag_r if drag else 0.0
+        for _ in range(n_steps):
+            second_order = bdf2 and counters[2] > 0
+            hh = 2.0 * h / 3.0 if second_order else h
+            gamma = 1.5 if second_order else 1.0
+            mt = gamma * c.c_tr / h if inertia else 0.0
+            mr = gamma * c.c_rot / h if inertia else 0.0
+            for i in range(n):
+                if second_order:
+                    xs[i] = (4.0 * x[i] - history[0, i]) / 3.0
+                    ys[i] = (4.0 * y[i] - history[1, i]) / 3.0
+                    ths[i] = (4.0 * theta[i] - history[2, i]) / 3.0
+                else:
+                    xs[i], ys[i], ths[i] = x[i], y[i], theta[i]
+            bond_frames(xs[:n], ys[:n], nx, ny, length)
+            if second_order:  # the predicted end of the step, for the no-slip frames
+                for i in range(n):
+                    work[PX, i] = 2.0 * x[i] - history[0, i]
+                    work[PY, i] = 2.0 * y[i] - history[1, i]
+                bond_frames(work[PX, :n], work[PY, :n], cx, cy, clen)
+            else:
+                bond_frames(x, y, cx, cy, clen)
+            ab[:, :] = 0.0
+            for i in range(n):
+                b = S * i
+                band_add(ab, KL, b, b, mt + dt_)
+                band_add(ab, KL, b, b + 1, -dt_ * hh)
+                band_add(ab, KL, b + 1, b + 1, mt + dt_)
+                band_add(ab, KL, b + 2, b + 2, mr + dr_)
+                if inertia:
+                    if second_order:
+                        rhs[b] = c.c_tr / (2.0 * h) * (4.0 * u[i] - history[3, i])
+                        rhs[b + 1] = c.c_tr / (2.0 * h) * (4.0 * v[i] - history[4, i])
+                        rhs[b + 2] = c.c_rot / (2.0 * h) * (4.0 * w[i] - history[5, i])
+                    else:
+                        rhs[b] = c.c_tr / h * u[i]
+                        rhs[b + 1] = c.c_tr / h * v[i]
+                        rhs[b + 2] = c.c_rot / h * w[i]
+                else:
+                    rhs[b] = 0.0
+                    rhs[b + 1] = 0.0
+                    rhs[b + 2] = 0.0
+                rhs[b] += dt_ * ys[i]
+                rhs[b + 2] -= 0.5 * dr_
+            if correction:
+                correction_torques(xs[:n], ys[:n], ths[:n], alpha, npi, tg, c.kb1, c.pi)
+            for k in range(1, n):
+                a = S * (k - 1)
+                bb = S * k
+                ex, ey = nx[k], ny[k]
+                if stretching:
+                    ell = length[k]
+                    fs = -ks[k] * (ell - 2.0)  # force on element k along n; minus that on k-1
+                    rhs[bb] += fs * ex
+                    rhs[bb + 1] += fs * ey
+                    rhs[a] -= fs * ex
+                    rhs[a + 1] -= fs * ey
+                    s_nn = ks[k]
+                    s_tt = ks[k] * (ell - 2.0) / ell
+                    sxx = hh * (s_tt + (s_nn - s_tt) * ex * ex)
+                    sxy = hh * (s_nn - s_tt) * ex * ey
+                    syy = hh * (s_tt + (s_nn - s_tt) * ey * ey)
+                    for r0, sign in ((a, 1.0), (bb, -1.0)):
+                        band_add(ab, KL, r0, a, sign * sxx)
+                        band_add(ab, KL, r0, a + 1, sign * sxy)
+                        band_add(ab, KL, r0 + 1, a, sign * sxy)
+                        band_add(ab, KL, r0 + 1, a + 1, sign * syy)
+                        band_add(ab, KL, r0, bb, -sign * sxx)
+                        band_add(ab, KL, r0, bb + 1, -sign * sxy)
+                        band_add(ab, KL, r0 + 1, bb, -sign * sxy)
+                        band_add(ab, KL, r0 + 1, bb + 1, -sign * syy)
+                if bending:
+                    tq = kb[k] * (ths[k] - ths[k - 1])
+                    rhs[a + 2] += tq
+                    rhs[bb + 2] -= tq
+                    g = hh * kb[k]
+                    band_add(ab, KL, a + 2, a + 2, g)
+                    band_add(ab, KL, a + 2, bb + 2, -g)
+                    band_add(ab, KL, bb + 2, a + 2, -g)
+                    band_add(ab, KL, bb + 2, bb + 2, g)
+                if correction:
+                    rhs[a + 2] -= tg[k]
+                    rhs[bb + 2] -= tg[k]
+                f = a + 3
+                if no_slip:
+                    qx, qy = cx[k], cy[k]
+                    for col, val in ((a, -qy), (a + 1, qx), (a + 2, 1.0), (bb, qy), (bb + 1, -qx), (bb + 2, 1.0)):
+                        band_add(ab, KL, col, f, val)
+                        band_add(ab, KL, f, col, val)
+                    rhs[f] = 0.0
+                else:
+                    band_add(ab, KL, f, f, 1.0)
+                    rhs[f] = 0.0
+                if inextensible:
+                    g_ = a + 4
+                    for col, val in ((a, -ex), (a + 1, -ey), (bb, ex), (bb + 1, ey)):
+                        band_add(ab, KL, col, g_, val)
+                        band_add(ab, KL, g_, col, val)
+                    rhs[g_] = (2.0 - length[k]) / hh
+            if not solve_banded(ab, rhs, KL, KL):
+                failure[0] = (counters[0] + 1) * h
+                failure[1] = counters[0] + 1
+                failure[2] = 0.0
+                failure[3] = 0.0
+                failure[4] = SINGULAR
+                return DIVERGED
+            if bdf2:
+                history[:, :] = state
+            for i in range(n):
+                b = S * i
+                u[i], v[i], w[i] = rhs[b], rhs[b + 1], rhs[b + 2]
+                x[i] = xs[i] + hh * u[i]
+                y[i] = ys[i] + hh * v[i]
+                theta[i] = ths[i] + hh * w[i]
+            counters[2] += 1
+            code = after_step(x, y, theta, u, v, w, c, orient, counters, crossing_t, crossing_defl, extremes, failure)
+            if code != RUNNING:
+                return code
+        return RUNNING
+
+    return advance

@@ -1,0 +1,60 @@
+"""What every integrator does after a step: crossings, the stop angle, the stability guard.
+
+Also the step constants shared by all integrators, and their return codes.
+"""
+
+from __future__ import annotations
+
+from typing import NamedTuple
+
+from fibrerun._jit import kernel
+from fibrerun.kernels.geometry import chord_deflection
+from fibrerun.kernels.guard import check_and_record
+from fibrerun.kernels.orientation import track_quarters, unwrapped_orientation
+
+# Return codes of an advance kernel.
+RUNNING = 0
+STOPPED = 1
+DIVERGED = 2
+
+
+class StepConstants(NamedTuple):
+    """Scalars of one run, cast to float64/int64 so each kernel compiles once."""
+
+    dt: float
+    c_tr: float
+    c_rot: float
+    inv_ctr: float
+    inv_crot: float
+    dt_ctr: float
+    dt_crot: float
+    drag_t: float  # 6 pi
+    drag_r: float  # 8 pi
+    kb1: float  # the unkinked k_b*, gain of the angular correction (Eq. 2.26)
+    kg: float  # k_b1 / C_rot
+    pi: float
+    max_abs_strain: float
+    t_settled: float  # end of the start-up transient (10 relaxation times)
+    stop_angle: float  # degrees; inf for none
+    stop_quarters: int  # floor(stop_angle / 90)
+    monitor_every: int  # steps between guard checks
+
+
+@kernel
+def after_step(x, y, theta, u, v, w, c, orient, counters, crossing_t, crossing_defl, extremes, failure):
+    """Count the step, record crossings, check the stop angle and (every few steps) the guard."""
+    n = x.size
+    counters[0] += 1
+    t = counters[0] * c.dt
+    ex = x[n - 1] - x[0]
+    ey = y[n - 1] - y[0]
+    first = track_quarters(ex, ey, t, c.dt, orient, counters, crossing_t)
+    if first > 0:
+        crossing_defl[first - 1] = chord_deflection(x, y)
+    if counters[1] >= c.stop_quarters and unwrapped_orientation(ex, ey, counters[1]) >= c.stop_angle:
+        return STOPPED
+    if counters[0] % c.monitor_every == 0:
+        if check_and_record(x, y, theta, u, v, w, t, counters[0], c.max_abs_strain, c.t_settled, counters[1] >= 1,
+                            extremes, failure):
+            return DIVERGED
+    return RUNNING

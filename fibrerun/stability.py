@@ -1,0 +1,59 @@
+"""Stable-step estimates for the schemes, from a scene's constants.
+
+The thesis scheme (explicit Euler velocities, trapezoidal positions) is linearly stable
+while dt stays below each of:
+
+- the drag-damped axial spring mode, neighbours beating against each other with stiffness
+  4 k_s* against drag 6 pi: ``dt < 2 (6 pi) / (4 k_s*) = 6 / (k_el (1 - a*^2))`` (C_tr
+  cancels); Trial 3(a), k_el = 2e6, blows up above 3e-6;
+- the same for bending against the rotational drag 8 pi: ``dt < 4 pi / k_b* = 32 / (k_el (1 - a*^4))``;
+- the drag relaxation of the inertia, ``dt < 2 C_tr / 6 pi`` and ``dt < 2 C_rot / 8 pi``.
+
+``dt: auto`` takes half the smallest bound for the thesis scheme. The linearly implicit
+schemes have no such bound (the stiff terms are implicit); their automatic step is set by
+accuracy: ``AUTO_IMPLICIT_DT`` (t*), and no more than a twentieth of a start-up relaxation
+time so that the start-up transient is resolved.
+
+Their accuracy limit: a stiff bond that rotates by ``omega h`` within one step lengthens by
+about ``(omega h)^2`` at second order, which a linearised step does not see; with k_s* large
+this shows as an error in TG (a 4-element chain at k_el = 1e6: 0.2 % at h = 0.01, 3e-5 at
+h = 0.0025). Long fibres turn slowly and are not affected at these steps (Trial 3(a): 1e-5
+at h = 0.02); ``inextensible`` bonds avoid it.
+"""
+
+from __future__ import annotations
+
+import math
+
+from fibrerun.physics import ElementConstants
+
+AUTO_SAFETY = 0.5
+AUTO_IMPLICIT_DT = 0.01
+
+
+class StabilityWarning(UserWarning):
+    """An explicit time step above the scheme's linear stability bound."""
+
+
+def explicit_bounds(constants: ElementConstants, effects: frozenset[str]) -> dict[str, float]:
+    """The thesis scheme's stability bounds on dt, by mode (only for the effects switched on)."""
+    c = constants
+    bounds = {}
+    if "stretching" in effects and c.k_s > 0:
+        bounds["axial spring"] = 2.0 * 6.0 * c.pi / (4.0 * c.k_s)
+    if "bending" in effects and c.k_b > 0:
+        bounds["bending"] = 2.0 * 8.0 * c.pi / (4.0 * c.k_b)
+    if "drag" in effects:
+        bounds["translational drag"] = 2.0 * c.C_tr / (6.0 * c.pi)
+        bounds["rotational drag"] = 2.0 * c.C_rot / (8.0 * c.pi)
+    return bounds
+
+
+def auto_dt(scheme: str, constants: ElementConstants, effects: frozenset[str]) -> float:
+    """The step ``dt: auto`` picks."""
+    if scheme == "thesis":
+        return AUTO_SAFETY * min(explicit_bounds(constants, effects).values(), default=AUTO_IMPLICIT_DT)
+    relax = min(constants.C_tr / (6.0 * constants.pi), constants.C_rot / (8.0 * constants.pi))
+    if "inertia" not in effects:
+        relax = math.inf
+    return min(AUTO_IMPLICIT_DT, relax / 20.0)
