@@ -115,7 +115,8 @@ def _advance_kernel(resolved: ResolvedScene):
         return make_thesis_advance("drag" in e, "stretching" in e, "bending" in e, "no_slip" in e,
                                    "angular_correction" in e, resolved.scene.integrator.tridiagonal == "listing")
     return make_implicit_advance(scheme == "li-bdf2", "drag" in e, "inertia" in e, "stretching" in e,
-                                 "inextensible" in e, "bending" in e, "no_slip" in e, "angular_correction" in e)
+                                 "inextensible" in e, "bending" in e, "no_slip" in e, "angular_correction" in e,
+                                 resolved.adaptive)
 
 
 class KernelArgs(NamedTuple):
@@ -141,7 +142,7 @@ class KernelArgs(NamedTuple):
 def compile_kernel(resolved: ResolvedScene) -> float:
     """Compile (or load from the disk cache) the scene's kernel; returns the seconds taken."""
     tic = time.perf_counter()
-    _advance_kernel(resolved)(*_kernel_args(resolved), 0)
+    _advance_kernel(resolved)(*_kernel_args(resolved), 0, 0.0)
     return time.perf_counter() - tic
 
 
@@ -158,8 +159,9 @@ def _kernel_args(resolved: ResolvedScene) -> KernelArgs:
     n = resolved.elements
     state, alpha, npi = resolved.initial_state()
     ks, kb = resolved.bond_constants()
-    orient = np.array([state[X, -1] - state[X, 0], state[Y, -1] - state[Y, 0]])
-    counters = np.array([0, math.floor(resolved.scene.start.tilt_deg / 90.0), 0], dtype=np.int64)
+    orient = np.array([state[X, -1] - state[X, 0], state[Y, -1] - state[Y, 0], 0.0, resolved.dt])
+    # steps, quarter turns, steps of history, rejected steps
+    counters = np.array([0, math.floor(resolved.scene.start.tilt_deg / 90.0), 0, 0], dtype=np.int64)
     crossing_t = np.full(_crossing_slots(resolved), np.nan)
     extremes = np.zeros(N_EXTREMES)
     extremes[STRAIN_MIN], extremes[STRAIN_MAX] = math.inf, -math.inf
@@ -191,20 +193,32 @@ def run_scene(resolved: ResolvedScene) -> RunResult:
     frames_t, frames = [0.0], [state[[X, Y, THETA]].copy()]
     code = 0
     tic = time.perf_counter()
-    while counters[0] < total:
-        code = advance(*args, min(chunk, total - counters[0]))
-        if record and code == 0:
-            frames_t.append(counters[0] * resolved.dt)
-            frames.append(state[[X, Y, THETA]].copy())
-        if code != 0:
-            break
+    if resolved.adaptive:  # advance to each frame time; the kernel chooses the steps
+        every = record.every if record else CHUNK_T
+        k = 1
+        while args.orient[2] < resolved.t_end * (1.0 - 1e-12):
+            code = advance(*args, 0, min(k * every, resolved.t_end))
+            k += 1
+            if record and code == 0:
+                frames_t.append(float(args.orient[2]))
+                frames.append(state[[X, Y, THETA]].copy())
+            if code != 0:
+                break
+    else:
+        while counters[0] < total:
+            code = advance(*args, min(chunk, total - counters[0]), 0.0)
+            if record and code == 0:
+                frames_t.append(counters[0] * resolved.dt)
+                frames.append(state[[X, Y, THETA]].copy())
+            if code != 0:
+                break
     wall_s = time.perf_counter() - tic
-    if record and frames_t[-1] != counters[0] * resolved.dt:
-        frames_t.append(counters[0] * resolved.dt)
+    t_final = float(args.orient[2]) if resolved.adaptive else counters[0] * resolved.dt
+    if record and frames_t[-1] != t_final:
+        frames_t.append(t_final)
         frames.append(state[[X, Y, THETA]].copy())
 
     steps = int(counters[0])
-    t_final = steps * resolved.dt
     instability = None
     if code == DIVERGED:
         quantity = {BOND_STRAIN: "bond strain", SINGULAR: "singular implicit system"}.get(failure[4], "non-finite state")
@@ -228,11 +242,13 @@ def run_scene(resolved: ResolvedScene) -> RunResult:
         "centroid_lag": centroid_lag(initial[X], initial[Y], state[X], t_final, resolved.fibre_length),
         "t_final": t_final,
         "steps": steps,
+        "steps_rejected": int(counters[3]),
         "element_steps": steps * n,
         "wall_s": wall_s,
         "compile_s": compile_s,
         "scheme": resolved.scene.integrator.scheme,
-        "dt": resolved.dt,
+        "dt": None if resolved.adaptive else resolved.dt,
+        "adaptive_tol": resolved.scene.integrator.adaptive.tol if resolved.adaptive else None,
         "motion": "chain",
         "scene_hash": resolved.hash,
         "fibrerun_version": __version__,

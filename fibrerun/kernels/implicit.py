@@ -28,6 +28,8 @@ from __future__ import annotations
 
 import functools
 
+import numpy as np
+
 from fibrerun._jit import kernel
 from fibrerun.kernels.banded import band_add, solve_banded
 from fibrerun.kernels.correction import correction_torques
@@ -56,16 +58,24 @@ def system_shape(elements: int, inextensible: bool) -> tuple[int, int]:
 
 @functools.cache
 def make_implicit_advance(bdf2: bool, drag: bool, inertia: bool, stretching: bool, inextensible: bool,
-                          bending: bool, no_slip: bool, correction: bool):
+                          bending: bool, no_slip: bool, correction: bool, adaptive: bool = False):
     """Compile a linearly implicit advance kernel for one combination of effects (same
-    signature and return codes as ``make_thesis_advance``)."""
+    signature and return codes as ``make_thesis_advance``).
+
+    With ``adaptive`` (li-euler only) the step size is controlled by step doubling: one step
+    of h against two of h/2; the difference estimates the local error of the finer result,
+    which is accepted, extrapolated (2 fine - coarse, second order), when the difference in
+    positions is below ``c.tol`` fibre lengths. The kernel then advances to ``t_stop``;
+    ``counters[3]`` counts rejected steps and ``orient[2]``, ``orient[3]`` hold t and the
+    next h.
+    """
     S = stride(inextensible)
     KL = S + 2
     WIDTH = 3 * KL + 1
 
     @kernel
     def advance(state, history, ks, kb, alpha, npi, work, system, c, orient, counters, crossing_t, crossing_defl,
-                extremes, failure, n_steps):
+                extremes, failure, n_steps, t_stop):
         x, y, theta, u, v, w = state[0], state[1], state[2], state[3], state[4], state[5]
         n = x.size
         nu = S * n - (S - 3)
@@ -74,11 +84,11 @@ def make_implicit_advance(bdf2: bool, drag: bool, inertia: bool, stretching: boo
         nx, ny, length, tg = work[NX], work[NY], work[LENGTH], work[TG]
         xs, ys, ths = work[XS], work[YS], work[THS]
         cx, cy, clen = work[CX], work[CY], work[CLEN]
-        h = c.dt
         dt_ = c.drag_t if drag else 0.0
         dr_ = c.drag_r if drag else 0.0
-        for _ in range(n_steps):
-            second_order = bdf2 and counters[2] > 0
+
+        def one_step(h, second_order):
+            """One step of size h in place; False if the system is singular."""
             hh = 2.0 * h / 3.0 if second_order else h
             gamma = 1.5 if second_order else 1.0
             mt = gamma * c.c_tr / h if inertia else 0.0
@@ -176,12 +186,7 @@ def make_implicit_advance(bdf2: bool, drag: bool, inertia: bool, stretching: boo
                         band_add(ab, KL, g_, col, val)
                     rhs[g_] = (2.0 - length[k]) / hh
             if not solve_banded(ab, rhs, KL, KL):
-                failure[0] = (counters[0] + 1) * h
-                failure[1] = counters[0] + 1
-                failure[2] = 0.0
-                failure[3] = 0.0
-                failure[4] = SINGULAR
-                return DIVERGED
+                return False
             if bdf2:
                 history[:, :] = state
             for i in range(n):
@@ -191,9 +196,71 @@ def make_implicit_advance(bdf2: bool, drag: bool, inertia: bool, stretching: boo
                 y[i] = ys[i] + hh * v[i]
                 theta[i] = ths[i] + hh * w[i]
             counters[2] += 1
-            code = after_step(x, y, theta, u, v, w, c, orient, counters, crossing_t, crossing_defl, extremes, failure)
-            if code != RUNNING:
-                return code
+            return True
+
+        def fail_singular(t):
+            failure[0] = t
+            failure[1] = counters[0] + 1
+            failure[2] = 0.0
+            failure[3] = 0.0
+            failure[4] = SINGULAR
+            return DIVERGED
+
+        if not adaptive:
+            for _ in range(n_steps):
+                if not one_step(c.dt, bdf2 and counters[2] > 0):
+                    return fail_singular((counters[0] + 1) * c.dt)
+                code = after_step(x, y, theta, u, v, w, (counters[0] + 1) * c.dt, c.dt, c, orient, counters,
+                                  crossing_t, crossing_defl, extremes, failure)
+                if code != RUNNING:
+                    return code
+            return RUNNING
+
+        start = np.empty_like(state)
+        coarse = np.empty_like(state)
+        alpha0 = np.empty_like(alpha)
+        npi0 = np.empty_like(npi)
+        t = orient[2]
+        h = orient[3]
+        scale = 1.0 / (c.tol * 2.0 * n)
+        while t < t_stop - 1e-12 * max(1.0, t_stop):
+            h = min(h, t_stop - t)
+            start[:, :] = state
+            alpha0[:] = alpha
+            npi0[:] = npi
+            if not one_step(h, False):
+                return fail_singular(t + h)
+            coarse[:, :] = state
+            state[:, :] = start
+            alpha[:] = alpha0
+            npi[:] = npi0
+            if not (one_step(0.5 * h, False) and one_step(0.5 * h, False)):
+                return fail_singular(t + h)
+            err = 0.0
+            for i in range(n):
+                err = max(err, abs(x[i] - coarse[0, i]), abs(y[i] - coarse[1, i]))
+            err *= scale
+            if err <= 1.0:
+                for r in range(6):
+                    for i in range(n):
+                        state[r, i] = 2.0 * state[r, i] - coarse[r, i]
+                t += h
+                orient[2] = t
+                code = after_step(x, y, theta, u, v, w, t, h, c, orient, counters, crossing_t, crossing_defl,
+                                  extremes, failure)
+                h *= min(4.0, 0.9 / np.sqrt(max(err, 1e-16)))
+                orient[3] = h
+                if code != RUNNING:
+                    return code
+            else:
+                state[:, :] = start
+                alpha[:] = alpha0
+                npi[:] = npi0
+                counters[3] += 1
+                h *= max(0.2, 0.9 / np.sqrt(err))
+                orient[3] = h
+                if h < 1e-12:
+                    return fail_singular(t)
         return RUNNING
 
     return advance

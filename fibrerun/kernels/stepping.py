@@ -38,17 +38,18 @@ class StepConstants(NamedTuple):
     stop_angle: float  # degrees; inf for none
     stop_quarters: int  # floor(stop_angle / 90)
     monitor_every: int  # steps between guard checks
+    tol: float  # adaptive stepping: local error per step, in fibre lengths
 
 
 @kernel
-def after_step(x, y, theta, u, v, w, c, orient, counters, crossing_t, crossing_defl, extremes, failure):
-    """Count the step, record crossings, check the stop angle and (every few steps) the guard."""
+def after_step(x, y, theta, u, v, w, t, h, c, orient, counters, crossing_t, crossing_defl, extremes, failure):
+    """Count the step of size h that ended at t, record crossings, check the stop angle and
+    (every few steps) the guard."""
     n = x.size
     counters[0] += 1
-    t = counters[0] * c.dt
     ex = x[n - 1] - x[0]
     ey = y[n - 1] - y[0]
-    first = track_quarters(ex, ey, t, c.dt, orient, counters, crossing_t)
+    first = track_quarters(ex, ey, t, h, orient, counters, crossing_t)
     if first > 0:
         crossing_defl[first - 1] = chord_deflection(x, y)
     if counters[1] >= c.stop_quarters and unwrapped_orientation(ex, ey, counters[1]) >= c.stop_angle:

@@ -44,7 +44,7 @@ def make_thesis_advance(
     """Compile the thesis-scheme advance kernel for one combination of effects.
 
     The kernel ``advance(state, history, ks, kb, alpha, npi, work, system, c, orient, counters,
-    crossing_t, crossing_defl, extremes, failure, n_steps)`` takes at most ``n_steps`` steps
+    crossing_t, crossing_defl, extremes, failure, n_steps, t_stop)`` takes at most ``n_steps`` steps
     and returns RUNNING, STOPPED (phi reached ``c.stop_angle``) or DIVERGED (the guard
     fired). ``ks``, ``kb``, ``alpha``, ``npi`` are padded per-bond arrays; ``counters`` is
     ``[step, quarter turns, steps of history]``. ``history`` and ``system`` serve the
@@ -53,7 +53,7 @@ def make_thesis_advance(
 
     @kernel
     def advance(state, history, ks, kb, alpha, npi, work, system, c, orient, counters, crossing_t, crossing_defl,
-                extremes, failure, n_steps):
+                extremes, failure, n_steps, t_stop):
         x = state[X]
         y = state[Y]
         theta = state[THETA]
@@ -100,7 +100,8 @@ def make_thesis_advance(
                 x[i] += (u0[i] + u[i]) * half_dt
                 y[i] += (v0[i] + v[i]) * half_dt
                 theta[i] += (w0[i] + w[i]) * half_dt
-            code = after_step(x, y, theta, u, v, w, c, orient, counters, crossing_t, crossing_defl, extremes, failure)
+            code = after_step(x, y, theta, u, v, w, (counters[0] + 1) * c.dt, c.dt, c, orient, counters, crossing_t,
+                              crossing_defl, extremes, failure)
             if code != RUNNING:
                 return code
         return RUNNING

@@ -133,7 +133,13 @@ class ResolvedScene:
     def dt(self) -> float:
         """The time step: as given, or the scheme's safe step for ``dt: auto``."""
         dt = self.scene.integrator.dt
-        return auto_dt(self.scene.integrator.scheme, self.constants, self.effects) if dt == "auto" else float(dt)
+        if dt is None or dt == "auto":  # adaptive runs start from the automatic step
+            return auto_dt(self.scene.integrator.scheme, self.constants, self.effects)
+        return float(dt)
+
+    @property
+    def adaptive(self) -> bool:
+        return self.scene.integrator.adaptive is not None
 
     @cached_property
     def stable_dt(self) -> float | None:
@@ -218,7 +224,8 @@ class ResolvedScene:
             t_settled=10.0 * max(c.C_tr / (6.0 * c.pi), c.C_rot / (8.0 * c.pi)),
             stop_angle=stop_angle,
             stop_quarters=int(stop_angle // 90.0) if math.isfinite(stop_angle) else np.iinfo(np.int64).max,
-            monitor_every=max(1, round(MONITOR_INTERVAL / dt)),
+            monitor_every=1 if self.adaptive else max(1, round(MONITOR_INTERVAL / dt)),
+            tol=float(self.scene.integrator.adaptive.tol) if self.adaptive else 0.0,
         )
 
     def describe(self) -> dict[str, float | int | str]:

@@ -133,23 +133,35 @@ def _start_shorthand(value):
     return value
 
 
+class Adaptive(_Strict):
+    """Error-controlled steps: the local error of each step below ``tol`` fibre lengths."""
+
+    tol: Annotated[float, Field(gt=0.0, lt=1.0)]
+
+
 class Integrator(_Strict):
     """Time stepping.
 
     ``thesis`` is the listing's explicit scheme (``tridiagonal``: an exact Thomas solve or
     the printed, inexact subroutine); ``li-euler`` and ``li-bdf2`` are linearly implicit,
     first and second order, with the no-slip condition exact. ``dt: auto`` picks a safe
-    step (``fibrerun.stability``).
+    step (``fibrerun.stability``); ``adaptive: {tol: 1.0e-6}`` in place of dt controls the
+    step by its error (li-euler with step doubling).
     """
 
     scheme: Literal["thesis", "li-euler", "li-bdf2"] = "thesis"
-    dt: Annotated[float, Field(gt=0.0, le=1.0)] | Literal["auto"]
+    dt: Annotated[float, Field(gt=0.0, le=1.0)] | Literal["auto"] | None = None
+    adaptive: Adaptive | None = None
     tridiagonal: Literal["exact", "listing"] = "exact"
 
     @model_validator(mode="after")
-    def _solver_for_thesis(self) -> Integrator:
+    def _consistent(self) -> Integrator:
         if self.tridiagonal == "listing" and self.scheme != "thesis":
             raise At("tridiagonal", "the listing's tridiagonal routine belongs to the thesis scheme")
+        if (self.dt is None) == (self.adaptive is None):
+            raise At("dt", "give dt (a number or auto) or adaptive: {tol: ...}, one of them")
+        if self.adaptive is not None and self.scheme != "li-euler":
+            raise At("adaptive", "adaptive stepping (step doubling) is implemented for li-euler")
         return self
 
 

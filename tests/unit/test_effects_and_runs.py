@@ -29,7 +29,7 @@ def one_step(effects, seed=0, n=8):
     state[THETA] += rng.uniform(-0.1, 0.1, n)
     state[[U, V, W]] = rng.normal(size=(3, n))
     before = state.copy()
-    _advance_kernel(resolved)(*args, 1)
+    _advance_kernel(resolved)(*args, 1, 0.0)
     return before, state, resolved
 
 

@@ -72,7 +72,7 @@ BAD = [
     (edit("  youngs_modulus: 100.0\n", ""), 1, "fibre.youngs_modulus", "missing"),
     (GOOD.split("fluid:")[0] + "start: centred\nintegrator: {dt: 1.0e-5}\nstop: {t_end: 1}\n", 1, "fluid", "missing"),
     (edit("fluid:", "fluid:\n  temperature: 20"), 9, "fluid.temperature", "unknown key (allowed: viscosity, density, shear_rate)"),
-    (edit("integrator: {scheme: thesis, dt: 1.0e-5, tridiagonal: exact}", "integrator: {scheme: thesis}"), 14, "integrator.dt", "required"),
+    (edit("integrator: {scheme: thesis, dt: 1.0e-5, tridiagonal: exact}", "integrator: {scheme: thesis}"), 14, "integrator.dt", "give dt (a number or auto) or adaptive"),
     (GOOD + "wind: strong\n", 17, "wind", "unknown key"),
     (edit("fibre:", "fibre: [1, 2]\nold:"), 1, "fibre", "valid dictionary"),
     (edit("record: {every: 0.1}", "record: {every: 0.1"), 16, "", "not valid YAML"),

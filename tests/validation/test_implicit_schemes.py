@@ -18,7 +18,8 @@ from ..conftest import SCENES, TRIAL_1B, merged
 
 def scene(n=10, k_el=1e4, re_p=0.1, scheme="li-bdf2", dt=0.01, effects=None, stop=None, **extra):
     out = {"fibre": {"elements": n, "k_el": k_el, "Re_p": re_p}, "start": "upward",
-           "integrator": {"scheme": scheme, "dt": dt}, "stop": stop or {"angle_deg": 360.0}, **extra}
+           "integrator": {"scheme": scheme, "dt": dt}, "stop": stop or {"angle_deg": 360.0}}
+    out.update(extra)
     if effects:
         out["effects"] = effects
     return out
@@ -91,7 +92,7 @@ def test_no_slip_holds_exactly_after_a_step():
     rng = np.random.default_rng(4)
     args.state[X] += rng.uniform(-0.3, 0.3, 12)
     before = args.state.copy()
-    _advance_kernel(resolved)(*args, 1)
+    _advance_kernel(resolved)(*args, 1, 0.0)
     nx, ny, length = (np.zeros(13) for _ in range(3))
     bond_frames(before[X], before[Y], nx, ny, length)  # the frames the step linearised about
     residual = np.zeros(11)
@@ -106,3 +107,26 @@ def test_auto_dt_is_stable_for_the_thesis_scheme_and_warns_above_the_bound():
     with pytest.warns(StabilityWarning):
         run_scene(load_scene(scene(n=60, k_el=2e6, re_p=0.15, scheme="thesis", dt=4e-6, stop={"t_end": 0.5})))
     assert load_scene(scene(scheme="li-bdf2", dt="auto")).dt <= 0.01
+
+
+def test_adaptive_steps_meet_their_tolerance():
+    """Trial 3(e) by error control: the period converges as tol falls; steps are counted."""
+    reference = run_scene(load_scene(scene(n=60, k_el=1e4, re_p=0.15, dt=0.0025))).summary["TG"]
+    errors, steps = [], []
+    for tol in (1e-4, 1e-5, 1e-6):
+        s = run_scene(load_scene(scene(n=60, k_el=1e4, re_p=0.15, scheme="li-euler", dt=None,
+                                       integrator={"scheme": "li-euler", "adaptive": {"tol": tol}}))).summary
+        assert s["status"] == "ok" and s["dt"] is None and s["adaptive_tol"] == tol
+        errors.append(abs(s["TG"] / reference - 1.0))
+        steps.append(s["steps"])
+    assert errors[0] > errors[1] > errors[2] and errors[2] < 2e-5
+    assert steps[0] < steps[1] < steps[2]
+
+
+def test_adaptive_needs_li_euler_and_no_dt():
+    from fibrerun import SceneError
+
+    with pytest.raises(SceneError, match="implemented for li-euler"):
+        load_scene(scene(integrator={"scheme": "li-bdf2", "adaptive": {"tol": 1e-6}}))
+    with pytest.raises(SceneError, match="one of them"):
+        load_scene(scene(integrator={"scheme": "li-euler", "dt": 0.01, "adaptive": {"tol": 1e-6}}))
