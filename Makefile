@@ -32,6 +32,7 @@ report: $(STAMP)
 bench: $(STAMP)
 	$(BIN)/python benchmarks/bench_kernels.py
 	$(BIN)/python benchmarks/bench_campaign.py
+	$(BIN)/python benchmarks/bench_stiff.py
 
 clean:
 	rm -rf $(VENV) build *.egg-info .pytest_cache .hypothesis

@@ -26,10 +26,11 @@ from fibrerun.observables import Jeffery, Orientation, chain_axis_ratio
 from fibrerun.provenance import git_commit
 from fibrerun.reference import thesis_reference
 from fibrerun.reports import figures as figs
+from fibrerun.reports.accuracy import accuracy_section
 from fibrerun.reports.document import Block, Figure, Heading, Paragraph, Table, to_html, to_markdown
 from fibrerun.simulation import Trajectory
 
-CAMPAIGNS = ("series1", "series2", "series3", "series4", "bending", "convergence")
+CAMPAIGNS = ("series1", "series2", "series3", "series4", "bending", "convergence", "accuracy")
 ANGLES = (90, 180, 270, 360)
 
 
@@ -401,6 +402,11 @@ def build_thesis_report(results: dict[str, CampaignResults], out_dir: Path) -> t
                  flags.check("relative speed N=60", s3["3a"]["max_relative_speed"], 23.6, why="speed"), f"{59 * 0.5:.2f}"]]
     b.append(Table(["rigid fibre", "thesis", "fibrerun", "difference", "(N - 1) x 1/2, rigid tip at 45 deg"], rel_rows,
                    "Largest element speed relative to the fluid (Sec. 3.4), in a_o G, after the start-up"))
+
+    # ---- accuracy against cost
+    more, plotted = accuracy_section(results["accuracy"], fig_dir)
+    b += more
+    made += plotted
 
     # ---- explanations
     b.append(Heading(2, "Differences over 1 %, and why"))

@@ -1,7 +1,7 @@
 """The report regenerates every figure and both documents from a small fixture campaign set.
 
-The fixture is the project's own thesis campaign files scaled down: N = 6, every dt x 10
-and E / 10 where G = 1000 (k_el dt, hence the stability margin, unchanged), same trials.
+The fixture is the project's own thesis campaign files scaled down: N = 6, every thesis-scheme
+dt x 10 and E (or k_el) / 10 where that keeps k_el dt, hence the stability margin; same trials.
 """
 
 from pathlib import Path
@@ -15,7 +15,8 @@ from fibrerun.scenes.yamlio import load_yaml_file
 
 ROOT = Path(__file__).resolve().parents[2]
 EXPECTED = ["fig-3.16.png", "fig-3.17.png", "fig-3.18.png", "fig-3.19.png", "fig-3.20.png", "fig-3.21.png",
-            "fig-3.22.png", "fig-3.23.png", "fig-3.24.png", "fig-3.25.png", "fig-E.26.png", "trial-3c.gif"]
+            "fig-3.22.png", "fig-3.23.png", "fig-3.24.png", "fig-3.25.png", "fig-E.26.png", "trial-3c.gif",
+            "work-precision-time.png", "work-precision-steps.png"]
 
 
 def shrink(node, fast_flow):
@@ -23,10 +24,12 @@ def shrink(node, fast_flow):
         out = {k: shrink(v, fast_flow) for k, v in node.items()}
         if "elements" in out:
             out["elements"] = 6
-        if "dt" in out:
+        if out.get("dt") is not None and not isinstance(out["dt"], str) and out.get("scheme", "thesis") == "thesis":
             out["dt"] = out["dt"] * 10
         if "youngs_modulus" in out and fast_flow:
             out["youngs_modulus"] = out["youngs_modulus"] / 10
+        if "k_el" in out:  # scenes given by their groups
+            out["k_el"] = out["k_el"] / 10
         return out
     if isinstance(node, list):
         return [shrink(v, fast_flow) for v in node]
@@ -60,7 +63,8 @@ def test_documents_hold_every_table(fixture_report):
     md = (out / "thesis.md").read_text()
     html = (out / "thesis.html").read_text()
     for caption in ("Table 3.6", "Table 3.7", "Table 3.10", "Table 3.12", "Table 3.13", "Table E.15", "Series 3: periods",
-                    "Time-step convergence", "Series 4", "Run metadata", "Differences over 1 %"):
+                    "Time-step convergence", "Series 4", "Run metadata", "Differences over 1 %",
+                    "What accuracy costs in time", "Observed order of convergence"):
         assert caption in md and caption in html, caption
-    assert html.count("data:image/png;base64,") == 11 and "data:image/gif;base64," in html
+    assert html.count("data:image/png;base64,") == 13 and "data:image/gif;base64," in html
     assert "figures/fig-3.16.png" in md
