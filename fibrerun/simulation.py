@@ -27,6 +27,7 @@ from fibrerun.kernels.guard import (
     STRAIN_MIN,
 )
 from fibrerun.kernels.implicit import SINGULAR, make_implicit_advance, system_shape
+from fibrerun.kernels.rigid import make_rigid_advance
 from fibrerun.kernels.stepping import DIVERGED, STOPPED, StepConstants
 from fibrerun.kernels.thesis import N_STATE, N_WORK, THETA, X, Y, make_thesis_advance
 from fibrerun.stability import StabilityWarning
@@ -111,6 +112,8 @@ def _advance_kernel(resolved: ResolvedScene):
     """The compiled kernel for the scene's scheme and effects."""
     e = resolved.effects
     scheme = resolved.scene.integrator.scheme
+    if resolved.rigid:
+        return make_rigid_advance("inertia" in e)
     if scheme == "thesis":
         return make_thesis_advance("drag" in e, "stretching" in e, "bending" in e, "no_slip" in e,
                                    "angular_correction" in e, resolved.scene.integrator.tridiagonal == "listing")
@@ -165,10 +168,17 @@ def _kernel_args(resolved: ResolvedScene) -> KernelArgs:
     crossing_t = np.full(_crossing_slots(resolved), np.nan)
     extremes = np.zeros(N_EXTREMES)
     extremes[STRAIN_MIN], extremes[STRAIN_MAX] = math.inf, -math.inf
-    implicit = resolved.scene.integrator.scheme != "thesis"
+    implicit = resolved.scene.integrator.scheme != "thesis" and not resolved.rigid
     system = np.zeros(system_shape(n, "inextensible" in resolved.effects) if implicit else (1, 1))
-    history = np.zeros((N_STATE, n) if implicit else (1, 1))
-    return KernelArgs(state, history, ks, kb, alpha, npi, np.zeros((N_WORK, n + 1)), system, resolved.step_constants(),
+    if resolved.rigid:  # the body state (x_c, y_c, phi, u_c, v_c, phi') and the start angle
+        history = np.zeros((2, max(n, 6)))
+        phi0 = math.radians(resolved.scene.start.tilt_deg)
+        history[0, :3] = state[X].mean(), state[Y].mean(), phi0
+        history[1, 0] = phi0
+    else:
+        history = np.zeros((N_STATE, n) if implicit else (1, 1))
+    work = np.zeros((N_WORK, max(n + 1, 7)))
+    return KernelArgs(state, history, ks, kb, alpha, npi, work, system, resolved.step_constants(),
                       orient, counters, crossing_t, np.full_like(crossing_t, np.nan), extremes, np.zeros(5))
 
 
@@ -249,7 +259,8 @@ def run_scene(resolved: ResolvedScene) -> RunResult:
         "scheme": resolved.scene.integrator.scheme,
         "dt": None if resolved.adaptive else resolved.dt,
         "adaptive_tol": resolved.scene.integrator.adaptive.tol if resolved.adaptive else None,
-        "motion": "chain",
+        "motion": resolved.motion[0],
+        "motion_reason": resolved.motion[1],
         "scene_hash": resolved.hash,
         "fibrerun_version": __version__,
         **resolved.describe(),

@@ -26,6 +26,14 @@ from fibrerun.scenes.schema import At, Scene
 from fibrerun.stability import auto_dt, explicit_bounds
 from fibrerun.scenes.yamlio import Located, SceneError, load_yaml_file, load_yaml_text
 
+RIGID_B_343 = 0.2
+"""``motion: auto`` runs the rigid model at or above this bending number (Eq. 3.43).
+
+The evidence is the bending series (Table 3.12, N = 10) and Series 3 (Table 3.13, N = 60),
+as fibrerun reproduces them: at B = 0.25 (N = 10) and 0.234 (N = 60) the chain's TG is within
+0.05 % of the rigid value; at B = 0.125 / 0.117 it is 0.1 % short, at B = 0.06 0.5 % (3(c)).
+"""
+
 MONITOR_INTERVAL = 0.005
 """t* between stability checks and samples of the running extremes (deflection, speed)."""
 
@@ -130,8 +138,32 @@ class ResolvedScene:
         return frozenset(self.scene.effects)
 
     @cached_property
+    def motion(self) -> tuple[str, str]:
+        """The motion model that runs, ``chain`` or ``rigid``, and why."""
+        wanted = self.scene.motion
+        if wanted != "auto":
+            return wanted, "as the scene asks"
+        b = self.bending_numbers["B_343"]
+        if self.kink_bonds:
+            return "chain", "auto: a kinked fibre is never taken as rigid"
+        if "angular_correction" in self.effects:
+            return "chain", "auto: the angular correction acts only in the chain model"
+        if b >= RIGID_B_343:
+            return "rigid", f"auto: B (Eq. 3.43) = {b:.3g} >= {RIGID_B_343}"
+        return "chain", f"auto: B (Eq. 3.43) = {b:.3g} < {RIGID_B_343}"
+
+    @property
+    def rigid(self) -> bool:
+        return self.motion[0] == "rigid"
+
+    @cached_property
     def dt(self) -> float:
-        """The time step: as given, or the scheme's safe step for ``dt: auto``."""
+        """The time step: as given, or the scheme's safe step for ``dt: auto``; the rigid
+        model takes its own RK4 step (a quarter of the fastest relaxation time, at most 0.01)."""
+        if self.rigid:
+            c = self.constants
+            relax = min(c.C_tr / (6.0 * c.pi), c.C_rot / (8.0 * c.pi)) if "inertia" in self.effects else math.inf
+            return min(0.01, relax / 4.0)
         dt = self.scene.integrator.dt
         if dt is None or dt == "auto":  # adaptive runs start from the automatic step
             return auto_dt(self.scene.integrator.scheme, self.constants, self.effects)
@@ -139,12 +171,12 @@ class ResolvedScene:
 
     @property
     def adaptive(self) -> bool:
-        return self.scene.integrator.adaptive is not None
+        return self.scene.integrator.adaptive is not None and not self.rigid
 
     @cached_property
     def stable_dt(self) -> float | None:
         """The explicit scheme's stability bound (None for the implicit schemes)."""
-        if self.scene.integrator.scheme != "thesis":
+        if self.scene.integrator.scheme != "thesis" or self.rigid:
             return None
         return min(explicit_bounds(self.constants, self.effects).values(), default=None)
 

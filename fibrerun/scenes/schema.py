@@ -206,9 +206,15 @@ class Listing(_Strict):
 
 
 class Scene(_Strict):
-    """One simulation: fibre, fluid, start, effects, integrator, stop, what to record."""
+    """One simulation: fibre, fluid, start, effects, integrator, stop, what to record.
+
+    ``motion``: ``chain`` (the bead-chain model), ``rigid`` (its rigid limit, 6 numbers of
+    state, ``fibrerun.kernels.rigid``) or ``auto`` (rigid when the bending number is high
+    enough, ``fibrerun.scenes.resolve.RIGID_B_343``).
+    """
 
     fibre: Fibre
+    motion: Literal["chain", "rigid", "auto"] = "chain"
     fluid: Fluid | None = None
     start: Annotated[Start, BeforeValidator(_start_shorthand)] = Start()
     effects: list[Literal[EFFECTS]] = DEFAULT_EFFECTS  # type: ignore[valid-type]
@@ -236,6 +242,10 @@ class Scene(_Strict):
             raise At("effects", "bonds are springs (stretching) or constrained (inextensible), not both")
         if "inextensible" in self.effects and explicit:
             raise At("effects", "inextensible bonds need an implicit scheme (li-euler or li-bdf2)")
+        if self.motion == "rigid" and "angular_correction" in self.effects:
+            raise At("motion", "the rigid body has no angular correction to apply; drop one or the other")
+        if self.motion == "rigid" and "drag" not in self.effects:
+            raise At("motion", "a rigid fibre without drag never moves")
         for i, kink in enumerate(self.fibre.kinks):
             bond = round(kink.at * self.fibre.elements)
             if not 1 <= bond <= self.fibre.elements - 1:
