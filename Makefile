@@ -33,6 +33,7 @@ bench: $(STAMP)
 	$(BIN)/python benchmarks/bench_kernels.py
 	$(BIN)/python benchmarks/bench_campaign.py
 	$(BIN)/python benchmarks/bench_stiff.py
+	$(BIN)/python benchmarks/bench_effects.py
 
 clean:
 	rm -rf $(VENV) build *.egg-info .pytest_cache .hypothesis
