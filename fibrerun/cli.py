@@ -42,8 +42,10 @@ def format_summary(summary: dict, source: str) -> str:
         f"fibrerun {s['fibrerun_version']}  {source}  (scene {s['scene_hash']})",
         f"  N = {s['N']}  k_el = {_fmt(s['k_el'])}  Re_p = {_fmt(s['Re_p'])}  a* = {_fmt(s['wall_ratio'])}"
         f"  C_tr = {_fmt(s['C_tr'])}  C_rot = {_fmt(s['C_rot'])}  B(3.42) = {_fmt(s['B_342'])}  B(3.43) = {_fmt(s['B_343'])}",
-        f"  scheme {s['scheme']}, dt = {_fmt(s['dt'])}, {s['steps']} steps to t* = {_fmt(s['t_final'])} "
-        f"(stopped by {s['stop_reason']})",
+        f"  {s['motion_model']} model ({s['motion_reason']}), scheme {s['scheme']}, "
+        + (f"adaptive tol = {_fmt(s['adaptive_tol'])} ({s['steps_rejected']} steps rejected)" if s["adaptive_tol"]
+           else f"dt = {_fmt(s['dt'])}")
+        + f", {s['steps']} steps to t* = {_fmt(s['t_final'])} (stopped by {s['stop_reason']})",
         "",
         "  angle   t*        quadrant",
     ]

@@ -9,7 +9,7 @@ from __future__ import annotations
 import math
 import time
 import warnings
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Any, NamedTuple
 
 import numpy as np
@@ -101,7 +101,6 @@ class RunResult:
     trajectory: Trajectory | None
     final_state: np.ndarray
     instability: NumericalInstability | None = None
-    extra: dict[str, Any] = field(default_factory=dict)
 
     @property
     def status(self) -> str:
@@ -259,7 +258,7 @@ def run_scene(resolved: ResolvedScene) -> RunResult:
         "scheme": resolved.scene.integrator.scheme,
         "dt": None if resolved.adaptive else resolved.dt,
         "adaptive_tol": resolved.scene.integrator.adaptive.tol if resolved.adaptive else None,
-        "motion": resolved.motion[0],
+        "motion_model": resolved.motion[0],
         "motion_reason": resolved.motion[1],
         "scene_hash": resolved.hash,
         "fibrerun_version": __version__,

@@ -105,10 +105,6 @@ class CampaignRun:
     statuses: dict[str, str] = field(default_factory=dict)
     interrupted: bool = False
 
-    @property
-    def all_ok(self) -> bool:
-        return all(s == "ok" for s in self.statuses.values())
-
 
 def _open_client(workers: int | None, scheduler: str | None):
     from dask.distributed import Client, LocalCluster

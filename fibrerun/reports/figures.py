@@ -7,7 +7,6 @@ check that a figure holds data. Lengths are in fibre lengths, time in t* = tG.
 
 from __future__ import annotations
 
-from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -180,5 +179,3 @@ def tumble_animation(traj: Trajectory, t_from: float, t_to: float, path: Path, t
     plt.close(fig)
     return Plotted(path, len(idx) * traj.x.shape[1])
 
-
-FigureFn = Callable[..., Plotted]

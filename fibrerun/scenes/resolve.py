@@ -105,9 +105,14 @@ def validate_scene(located: Located, path: tuple = ()) -> Scene:
 
 
 def scene_hash(scene: Scene) -> str:
-    """Job identity: sha256 of the canonical JSON of the validated scene and MODEL_VERSION."""
+    """Job identity: sha256 of the canonical JSON of the validated scene and MODEL_VERSION.
+
+    Canonical: numbers as validated floats (``1e-3`` is ``0.001``), sorted keys, and values
+    equal to their defaults left out, so that a scene that writes a default out and one that
+    omits it are the same job, and a new optional key does not change existing jobs.
+    """
     canonical = json.dumps(
-        {"model_version": MODEL_VERSION, "scene": scene.model_dump(mode="json")},
+        {"model_version": MODEL_VERSION, "scene": scene.model_dump(mode="json", exclude_defaults=True)},
         sort_keys=True,
         separators=(",", ":"),
     )

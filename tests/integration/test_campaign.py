@@ -15,7 +15,7 @@ import pytest
 import yaml
 
 from fibrerun import load_scene, run_scene
-from fibrerun.campaigns import ResultStore, load_campaign
+from fibrerun.campaigns import load_campaign
 from fibrerun.campaigns.store import OBSERVABLES
 from fibrerun.cli import main
 

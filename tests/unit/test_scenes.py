@@ -110,6 +110,13 @@ def test_good_scene_and_canonical_hash(tmp_path):
     assert a.groups.Re_p == pytest.approx(0.1) and a.groups.k_el == pytest.approx(1e4)
 
 
+def test_defaults_written_out_are_the_same_job(tmp_path):
+    a = load_scene(write(tmp_path, GOOD))
+    explicit = GOOD.replace("record: {every: 0.1}", "record: {every: 0.1}\nmotion: chain\nguard: {max_abs_strain: 4.0}\n"
+                            "listing: {wall_mass_density: wall, pi: exact}")
+    assert load_scene(write(tmp_path, explicit, "explicit.yaml")).hash == a.hash
+
+
 def test_yaml_1_2_floats_are_numbers():
     assert load_yaml_text("a: 1e-3\nb: 2.0E+6\nc: -3e2\nd: 5").data == {"a": 1e-3, "b": 2e6, "c": -300.0, "d": 5}
 

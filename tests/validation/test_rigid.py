@@ -18,7 +18,7 @@ def scene(motion, n=10, k_el=1e4, re_p=0.1, **extra):
 def test_rigid_is_the_chains_limit_at_high_stiffness():
     rigid = run_scene(load_scene(scene("rigid"))).summary
     chain = run_scene(load_scene(scene("chain", k_el=1e8))).summary
-    assert rigid["motion"] == "rigid" and chain["motion"] == "chain"
+    assert rigid["motion_model"] == "rigid" and chain["motion_model"] == "chain"
     assert rigid["t90"] == pytest.approx(chain["t90"], rel=2e-4)
     assert rigid["TG"] == pytest.approx(chain["TG"], rel=2e-5)
     assert rigid["centroid_lag"] == pytest.approx(chain["centroid_lag"], rel=1e-3)
