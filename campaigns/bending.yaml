@@ -21,3 +21,8 @@ trials:            # E = k_el eta G = k_el / 100 Pa here
   k2000: {fibre: {youngs_modulus: 20.0}}
   k4000: {fibre: {youngs_modulus: 40.0}}
   k10000: {fibre: {youngs_modulus: 100.0}}
+  # evidence for k_el = 50, whose bonds stretch by 150 %: the same scene at a quarter of the
+  # step, and with the bonds held at rest length (li-bdf2, inextensible)
+  k50-dt/4: {fibre: {youngs_modulus: 0.5}, integrator: {dt: 2.5e-6}}
+  k50-inextensible: {fibre: {youngs_modulus: 0.5}, effects: [drag, inertia, inextensible, bending, no_slip],
+                     integrator: {scheme: li-bdf2, dt: 1.0e-3}}

@@ -47,3 +47,4 @@ if not os.environ.get("NUMBA_CACHE_DIR"):
 def kernel(fn):
     """Compile ``fn`` as a fibrerun kernel (nopython, cached, numpy error model)."""
     return njit(**JIT_OPTIONS)(fn)
+

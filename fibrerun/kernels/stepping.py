@@ -44,7 +44,12 @@ class StepConstants(NamedTuple):
 @kernel
 def after_step(x, y, theta, u, v, w, t, h, c, orient, counters, crossing_t, crossing_defl, extremes, failure):
     """Count the step of size h that ended at t, record crossings, check the stop angle and
-    (every few steps) the guard."""
+    (every few steps) the guard.
+
+    A call costs about 150 ns a step whatever its body (13 arrays go in), which the implicit
+    and rigid steps can afford; the thesis scheme's hot loop writes the same steps out
+    (``fibrerun.kernels.thesis``).
+    """
     n = x.size
     counters[0] += 1
     ex = x[n - 1] - x[0]

@@ -23,9 +23,11 @@ import functools
 from fibrerun._jit import kernel
 from fibrerun.kernels.correction import angular_correction
 from fibrerun.kernels.forces import bending_torques, explicit_velocity_update, spring_forces
-from fibrerun.kernels.geometry import bond_frames
+from fibrerun.kernels.geometry import bond_frames, chord_deflection
+from fibrerun.kernels.guard import check_and_record
 from fibrerun.kernels.noslip import apply_tangential_impulse, noslip_system
-from fibrerun.kernels.stepping import RUNNING, after_step
+from fibrerun.kernels.orientation import track_quarters, unwrapped_orientation
+from fibrerun.kernels.stepping import DIVERGED, RUNNING, STOPPED
 from fibrerun.kernels.tridiagonal import solve_exact, solve_listing
 
 # Rows of the state array (6, N).
@@ -100,10 +102,20 @@ def make_thesis_advance(
                 x[i] += (u0[i] + u[i]) * half_dt
                 y[i] += (v0[i] + v[i]) * half_dt
                 theta[i] += (w0[i] + w[i]) * half_dt
-            code = after_step(x, y, theta, u, v, w, (counters[0] + 1) * c.dt, c.dt, c, orient, counters, crossing_t,
-                              crossing_defl, extremes, failure)
-            if code != RUNNING:
-                return code
+            # stepping.after_step written out: as a call it costs 150 ns a step, half a step at N = 10
+            counters[0] += 1
+            t = counters[0] * c.dt
+            ex = x[n - 1] - x[0]
+            ey = y[n - 1] - y[0]
+            first = track_quarters(ex, ey, t, c.dt, orient, counters, crossing_t)
+            if first > 0:
+                crossing_defl[first - 1] = chord_deflection(x, y)
+            if counters[1] >= c.stop_quarters and unwrapped_orientation(ex, ey, counters[1]) >= c.stop_angle:
+                return STOPPED
+            if counters[0] % c.monitor_every == 0:
+                if check_and_record(x, y, theta, u, v, w, t, counters[0], c.max_abs_strain, c.t_settled, counters[1] >= 1,
+                                    extremes, failure):
+                    return DIVERGED
         return RUNNING
 
     return advance

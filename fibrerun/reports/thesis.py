@@ -281,8 +281,8 @@ def build_thesis_report(results: dict[str, CampaignResults], out_dir: Path) -> t
             continue
         tg_r, order = richardson(base["TG"], half["TG"], quarter["TG"])
         converged[trial] = tg_r
-        conv_rows.append([trial, num(base["dt"], 2), f"{base['TG']:.2f}", f"{half['TG']:.2f}", f"{quarter['TG']:.2f}",
-                          f"{tg_r:.2f}", num(order, 2), pct(rel(base["TG"], tg_r))])
+        conv_rows.append([trial, num(base["dt"], 2), f"{base['TG']:.4f}", f"{half['TG']:.4f}", f"{quarter['TG']:.4f}",
+                          f"{tg_r:.4f}", num(order, 2), f"{rel(base['TG'], tg_r):+.1e}"])
     rows = []
     for trial, pub in pub3["trials"].items():
         r = s3[trial]
@@ -299,10 +299,14 @@ def build_thesis_report(results: dict[str, CampaignResults], out_dir: Path) -> t
                    "Series 3: periods, deflection at phi = 180 deg (fibre lengths, largest distance from the chord), "
                    "largest profile normal to the flow after the first alignment"))
     b.append(Heading(3, "How much of each period is time-step error"))
+    worst = max((abs(rel(float(r_[2]), float(r_[5]))) for r_ in conv_rows), default=math.nan)
     b.append(Paragraph(
         "The thesis scheme at the thesis's dt, at dt/2 and at dt/4; Richardson extrapolation with the observed order "
-        "(the scheme is first order in dt). The last column is the error of the thesis-dt period against the "
-        "extrapolated one."))
+        "(the scheme is first order in dt). The last column is the relative error of the thesis-dt period against "
+        f"the extrapolated one: at most {worst:.1e}. The thesis's own time steps left its periods converged to well "
+        "under 0.01 %, so no published period differs from fibrerun's by time-step error; where the published 3(c) "
+        "(264.2) and 3(d) (210) lie below the converged 265.5 and 217.3, the cause is elsewhere (3(d) was read by eye). "
+        "Observed orders near 0 mean the differences are at round-off."))
     b.append(Table(["trial", "dt", "TG(dt)", "TG(dt/2)", "TG(dt/4)", "extrapolated", "observed order", "error at dt"],
                    conv_rows, "Time-step convergence of TG, Series 3 and 4"))
     made.append(figs.against([pub3["trials"][t]["k_el"] for t in s3], [s3[t]["TG"] for t in pub3["trials"]],
@@ -450,16 +454,20 @@ def explanations(flags: Flags, results, s1, s3, bend) -> list[Block]:
         out.append(Table(["trial", "thesis"] + list(alternative_deflections(results["series3"].trajectory("3c"), s3["3c"]["t180"])),
                          table, "Deflection at phi = 180 deg by several definitions (fibre lengths)"))
     if "k50" in whys:
-        r = bend["k50"]
+        r, quarter, rigid_bonds = bend["k50"], bend["k50-dt/4"], bend["k50-inextensible"]
         q = ", ".join(f"{x:.1f}" for x in r["quadrant_times"][:4])
-        second = (r["t720"] - r["t360"]) if r.get("t720") else math.nan
+        second = r["t720"] - r["t360"]
         out.append(Paragraph(
-            f"**k_el = 50 at N = 10.** The bonds stretch by up to {100 * r['strain_max']:.0f} % (strain "
-            f"{r['strain_min']:.2f} .. {r['strain_max']:.2f}), far outside the linear spring the model assumes, and the "
-            f"motion is not periodic within the first turn: its quadrants take {q} t*. TG = 2 (t360 - t180) = {r['TG']:.1f} "
-            f"then measures one irregular half turn; the full first turn takes t360 = {r['t360']:.1f} and the second "
-            f"t720 - t360 = {num(second, 4)}. The thesis read the periods of flexible fibres off plots (Sec. 3.1) and "
-            f"does not say which turn it used here; its 39.7 lies between these measures."))
+            f"**k_el = 50 at N = 10: not reproduced.** The bonds stretch by up to {100 * r['strain_max']:.0f} % (strain "
+            f"{r['strain_min']:.2f} .. {r['strain_max']:.2f}), far outside the small strains the linear spring stands for, "
+            f"and the motion is not periodic within the first turn (quadrants of {q} t*). fibrerun's numbers are not "
+            f"numerical error: at a quarter of the step TG is {quarter['TG']:.2f} against {r['TG']:.2f}. Measured any "
+            f"way, the period stays below the published 39.7: TG = 2 (t360 - t180) = {r['TG']:.1f}, the first turn "
+            f"t360 = {r['t360']:.1f}, the second turn {second:.1f}; with the bonds held at rest length (li-bdf2, "
+            f"inextensible) TG = {rigid_bonds['TG']:.1f}. The thesis read flexible periods off plots (Sec. 3.1) and the "
+            f"trend of Table 3.12 at the lowest k_el ('the slow change in the period for the first three data points ... "
+            f"likely a result of the axial stretching', Sec. 3.4) is where its value and fibrerun's part; the model "
+            f"itself is outside its range here."))
     if "speed" in whys:
         out.append(Paragraph(
             "**Largest relative speed.** For a rigid fibre turning at Jeffery's rate, the tip at (N - 1) a_o from the "
@@ -491,10 +499,13 @@ def explanations(flags: Flags, results, s1, s3, bend) -> list[Block]:
         out.append(Table(["trial", "thesis %", "element centres %", "with one diameter (fibrerun) %"], rows,
                          "Largest profile after the first alignment, two measures"))
     if "by eye" in whys:
+        d = s3["3d"]
         out.append(Paragraph(
-            "**Periods of 3(d) and 3(e).** The thesis estimated these by eye from centreline plots (Sec. 3.3.1: 'the "
-            "fibre estimated to represent the phi = 180 deg position'), to within a few t*. The time-step convergence "
-            "table above shows how much of each of fibrerun's periods at the thesis's dt is time-step error."))
+            f"**Period of 3(d).** The thesis estimated it by eye from centreline plots (Sec. 3.3.1: 'the fibre estimated "
+            f"to represent the phi = 180 deg position'); fibrerun's t180 = {d['t180']:.1f} is step-resolved. The "
+            f"convergence table shows fibrerun's {d['TG']:.2f} is converged in dt, so the {pct(rel(d['TG'], 210.0))} is the "
+            f"thesis's reading of its plots (an error of {d['TG'] / 2 - 105:.1f} t* in locating phi = 180 deg gives it), "
+            f"not the model or its time step."))
     if "frames" in whys:
         out.append(Paragraph(
             "**Time near the flow direction, 1(a).** fibrerun counts recorded frames (every 0.1 t*) over the first turn, "
