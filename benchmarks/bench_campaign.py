@@ -1,7 +1,10 @@
 """A campaign of 200 short jobs: per-job overhead and parallel efficiency on 2 workers.
 
-Measured in one run: the jobs' own compute (in-process, serially), then the campaign on
-1 and on 2 LocalCluster workers, with short jobs batched (the default) and one job per task.
+Measured in one run: the jobs' own compute (in-process, serially), then campaigns of 200 and
+400 such jobs on a LocalCluster of 1 and of 2 worker processes (the embedded cluster of
+``fibrerun campaign``, its start-up included), with short jobs batched (the default) and one
+job per task. The difference between the two sizes gives the per-job cost free of the fixed
+cost of a campaign (cluster start-up, kernels loaded on the workers).
 
     python benchmarks/bench_campaign.py [--jobs 200]
 """
@@ -20,7 +23,7 @@ def campaign_spec(n_jobs: int) -> dict:
     return {
         "name": "bench200",
         "base": {"fibre": {"elements": 10, "k_el": 1.0e4, "Re_p": 0.1}, "integrator": {"dt": 1.0e-4},
-                 "stop": {"t_end": 2.0}},
+                 "stop": {"t_end": 8.0}},
         "sweep": {"fibre.Re_p": {"linspace": [0.01, 0.5, n_jobs]}},
     }
 
@@ -34,29 +37,37 @@ def main() -> None:
     from fibrerun.simulation import run_scene
 
     with tempfile.TemporaryDirectory() as tmp:
-        path = Path(tmp) / "bench.yaml"
-        path.write_text(yaml.safe_dump(campaign_spec(args.jobs)))
-        campaign = load_campaign(path)
-        run_scene(campaign.jobs[0].resolved)  # warm
+        campaigns = {}
+        for n_jobs in (args.jobs, 2 * args.jobs):
+            path = Path(tmp) / f"bench{n_jobs}.yaml"
+            path.write_text(yaml.safe_dump(campaign_spec(n_jobs)))
+            campaigns[n_jobs] = load_campaign(path)
+        small, large = campaigns[args.jobs], campaigns[2 * args.jobs]
+        run_scene(small.jobs[0].resolved)  # warm
         tic = time.perf_counter()
-        compute = sum(run_scene(job.resolved).summary["wall_s"] for job in campaign.jobs)
-        serial = time.perf_counter() - tic
-        print(f"# {args.jobs} jobs, N = 10, 20 000 steps each; in-process serial: {serial:.2f} s "
-              f"({1e3 * serial / args.jobs:.2f} ms per job, of which {1e3 * compute / args.jobs:.2f} ms stepping)")
-        print(f"{'workers':>7} {'batching':>9} {'wall s':>8} {'overhead ms/job':>16} {'efficiency':>10}")
+        for job in small.jobs:
+            run_scene(job.resolved)
+        per_job = (time.perf_counter() - tic) / args.jobs
+        print(f"# {args.jobs} jobs, N = 10, 80 000 steps each; in-process serial: {1e3 * per_job:.1f} ms per job")
+        print(f"{'workers':>7} {'batching':>9} {f'wall {args.jobs} s':>10} {f'wall {2 * args.jobs} s':>10} "
+              f"{'fixed s':>8} {'ms/job':>7} {'overhead ms/job':>16} {'efficiency':>10}")
         for batch_cost, label in ((2.0e7, "on"), (1.0, "off")):
-            times = {}
+            marginal = {}
             for workers in (1, 2):
-                store = ResultStore(Path(tmp) / f"out-{label}-{workers}")
-                tic = time.perf_counter()
-                run_campaign(campaign, store, workers=workers, progress=False, batch_cost=batch_cost)
-                times[workers] = time.perf_counter() - tic
-                overhead = (times[workers] * workers - serial) / args.jobs
-                eff = times[1] / (workers * times[workers])
-                print(f"{workers:>7} {label:>9} {times[workers]:>8.2f} {1e3 * overhead:>16.2f} {eff:>10.2f}")
-        print("overhead = (wall x workers - serial compute) / jobs, cluster start-up included; "
-              "efficiency = T(1 worker) / (2 T(2 workers))")
-
+                walls = []
+                for campaign in (small, large):
+                    tic = time.perf_counter()
+                    run_campaign(campaign, ResultStore(Path(tmp) / f"out-{label}-{workers}-{len(campaign.jobs)}"),
+                                 workers=workers, progress=False, batch_cost=batch_cost)
+                    walls.append(time.perf_counter() - tic)
+                marginal[workers] = (walls[1] - walls[0]) / args.jobs
+                fixed = walls[0] - marginal[workers] * args.jobs
+                overhead = marginal[workers] * workers - per_job
+                efficiency = per_job / (workers * marginal[workers])
+                print(f"{workers:>7} {label:>9} {walls[0]:>10.2f} {walls[1]:>10.2f} {fixed:>8.2f} "
+                      f"{1e3 * marginal[workers]:>7.2f} {1e3 * overhead:>16.2f} {efficiency:>10.2f}")
+        print("ms/job = (wall 400 - wall 200) / 200; overhead = ms/job x workers - serial ms per job; "
+              "efficiency = serial / (workers x ms/job); fixed = cluster start-up and kernel loading")
 
 if __name__ == "__main__":
     main()

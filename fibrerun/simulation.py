@@ -117,8 +117,7 @@ def _advance_kernel(resolved: ResolvedScene):
         return make_thesis_advance("drag" in e, "stretching" in e, "bending" in e, "no_slip" in e,
                                    "angular_correction" in e, resolved.scene.integrator.tridiagonal == "listing")
     return make_implicit_advance(scheme == "li-bdf2", "drag" in e, "inertia" in e, "stretching" in e,
-                                 "inextensible" in e, "bending" in e, "no_slip" in e, "angular_correction" in e,
-                                 resolved.adaptive)
+                                 "inextensible" in e, "bending" in e, "no_slip" in e, resolved.adaptive)
 
 
 class KernelArgs(NamedTuple):

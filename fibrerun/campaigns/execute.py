@@ -1,7 +1,8 @@
 """Running a campaign's jobs on dask: a LocalCluster of processes, or an existing cluster.
 
-- Kernels are compiled once in the client before any job starts, then loaded by each
-  worker in turn, so workers never race to write the Numba cache.
+- Kernels are compiled once in the client before any job starts, then loaded by the workers
+  (a LocalCluster's all at once, since they share the client's cache; an external cluster's
+  one at a time, since they may compile into a shared folder), so no two compile at once.
 - Jobs go longest first (estimated element-steps); jobs shorter than ``batch_cost`` are
   grouped so that each task outlasts the scheduler's overhead.
 - Tasks go out through a bounded window; each job's row is written as it arrives,
@@ -147,8 +148,11 @@ def run_campaign(
                desc=campaign.name, smoothing=0.1)
     failures = 0
     try:
-        for address in client.scheduler_info()["workers"]:
-            client.run(warm_kernels, representatives, workers=[address])
+        if cluster is not None:  # local workers share the client's cache: they only load, all at once
+            client.run(warm_kernels, representatives)
+        else:  # a remote cluster's workers may compile into a shared folder: one at a time
+            for address in client.scheduler_info()["workers"]:
+                client.run(warm_kernels, representatives, workers=[address])
         groups = batches(todo, batch_cost)
         window = max(2, 2 * len(client.scheduler_info()["workers"]))
         specs = [[(j.id, j.trial, j.params, j.resolved.scene.model_dump(mode="json")) for j in g] for g in groups]

@@ -19,25 +19,17 @@ from fibrerun._jit import kernel
 
 
 @kernel
-def correction_torques(x, y, theta, alpha, npi, tg, gain, pi):
-    """Update alpha/npi (padded) and set ``tg[k] = gain (theta_k + theta_k-1 - 2 alpha_k)``.
-
-    With ``gain = k_b1`` this is the correction torque; the thesis scheme takes
-    ``gain = k_b1 / C_rot``, an angular acceleration.
-    """
-    for k in range(1, x.size):
-        dx = x[k] - x[k - 1]
-        dy = y[k] - y[k - 1]
-        previous = alpha[k]
-        if abs(dx) < 1.0e-10:
-            a = -npi[k] * pi
-        else:
-            a = -(0.5 * pi - math.atan(dy / dx)) - npi[k] * pi
-        if abs(a - previous) > pi * 2.0 / 3.0:
-            a -= pi
-            npi[k] += 1
-        alpha[k] = a
-        tg[k] = gain * (theta[k] + theta[k - 1] - 2.0 * a)
+def tracked_bond_angle(dx, dy, previous, turns, pi):
+    """The listing's alpha of one bond from its (dx, dy), kept continuous with the previous
+    value: returns (alpha, half turns). Scalars only, so it inlines into the loop below."""
+    if abs(dx) < 1.0e-10:
+        a = -turns * pi
+    else:
+        a = -(0.5 * pi - math.atan(dy / dx)) - turns * pi
+    if abs(a - previous) > pi * 2.0 / 3.0:
+        a -= pi
+        turns += 1
+    return a, turns
 
 
 @kernel
@@ -46,8 +38,11 @@ def angular_correction(x, y, theta, w, alpha, npi, tg, kg, dt, pi):
 
     Uses the positions and angles at the start of the step, as the listing.
     """
-    correction_torques(x, y, theta, alpha, npi, tg, kg, pi)
-    for i in range(x.size):
+    n = x.size
+    for k in range(1, n):
+        alpha[k], npi[k] = tracked_bond_angle(x[k] - x[k - 1], y[k] - y[k - 1], alpha[k], npi[k], pi)
+        tg[k] = kg * (theta[k] + theta[k - 1] - 2.0 * alpha[k])
+    for i in range(n):
         w[i] -= (tg[i] + tg[i + 1]) * dt
 
 

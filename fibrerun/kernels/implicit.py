@@ -12,7 +12,7 @@ For element i (dimensionless, Eqs. 2.27-2.29), with ``hh`` the position coupling
 
     (gamma C_tr / h + 6 pi) u_i - 6 pi hh v_i - hh (J V)_x,i - (B f)_x,i = inertia + 6 pi y*_i + F^s_x,i(r*)
     (gamma C_tr / h + 6 pi) v_i           - hh (J V)_y,i - (B f)_y,i = inertia + F^s_y,i(r*)
-    (gamma C_rot / h + 8 pi) w_i          - hh (K w)_i   - (B f)_w,i = inertia - 4 pi + T^b_i(theta*) - T^g_i
+    (gamma C_rot / h + 8 pi) w_i          - hh (K w)_i   - (B f)_w,i = inertia - 4 pi + T^b_i(theta*)
     G V = 0 (no slip), and with inextensible bonds n . (V_k - V_k-1) = (2 - l*_k) / hh
 
 J is the spring Jacobian, K the bending one, B the contact force map and G = -B^T.
@@ -32,10 +32,9 @@ import numpy as np
 
 from fibrerun._jit import kernel
 from fibrerun.kernels.banded import band_add, solve_banded
-from fibrerun.kernels.correction import correction_torques
 from fibrerun.kernels.geometry import bond_frames
 from fibrerun.kernels.stepping import DIVERGED, RUNNING, after_step
-from fibrerun.kernels.thesis import LENGTH, NX, NY, TG
+from fibrerun.kernels.thesis import LENGTH, NX, NY
 
 # Work rows used here beyond the thesis scheme's: predicted positions and angles, and the
 # frames of the predicted end-of-step positions, about which the no-slip condition is linearised.
@@ -58,7 +57,7 @@ def system_shape(elements: int, inextensible: bool) -> tuple[int, int]:
 
 @functools.cache
 def make_implicit_advance(bdf2: bool, drag: bool, inertia: bool, stretching: bool, inextensible: bool,
-                          bending: bool, no_slip: bool, correction: bool, adaptive: bool = False):
+                          bending: bool, no_slip: bool, adaptive: bool = False):
     """Compile a linearly implicit advance kernel for one combination of effects (same
     signature and return codes as ``make_thesis_advance``).
 
@@ -81,7 +80,7 @@ def make_implicit_advance(bdf2: bool, drag: bool, inertia: bool, stretching: boo
         nu = S * n - (S - 3)
         ab = system[:nu, :WIDTH]
         rhs = system[:nu, WIDTH]
-        nx, ny, length, tg = work[NX], work[NY], work[LENGTH], work[TG]
+        nx, ny, length = work[NX], work[NY], work[LENGTH]
         xs, ys, ths = work[XS], work[YS], work[THS]
         cx, cy, clen = work[CX], work[CY], work[CLEN]
         dt_ = c.drag_t if drag else 0.0
@@ -130,8 +129,6 @@ def make_implicit_advance(bdf2: bool, drag: bool, inertia: bool, stretching: boo
                     rhs[b + 2] = 0.0
                 rhs[b] += dt_ * ys[i]
                 rhs[b + 2] -= 0.5 * dr_
-            if correction:
-                correction_torques(xs[:n], ys[:n], ths[:n], alpha, npi, tg, c.kb1, c.pi)
             for k in range(1, n):
                 a = S * (k - 1)
                 bb = S * k
@@ -166,9 +163,6 @@ def make_implicit_advance(bdf2: bool, drag: bool, inertia: bool, stretching: boo
                     band_add(ab, KL, a + 2, bb + 2, -g)
                     band_add(ab, KL, bb + 2, a + 2, -g)
                     band_add(ab, KL, bb + 2, bb + 2, g)
-                if correction:
-                    rhs[a + 2] -= tg[k]
-                    rhs[bb + 2] -= tg[k]
                 f = a + 3
                 if no_slip:
                     qx, qy = cx[k], cy[k]

@@ -30,8 +30,7 @@ class StepConstants(NamedTuple):
     dt_crot: float
     drag_t: float  # 6 pi
     drag_r: float  # 8 pi
-    kb1: float  # the unkinked k_b*, gain of the angular correction (Eq. 2.26)
-    kg: float  # k_b1 / C_rot
+    kg: float  # k_b1 / C_rot, the gain of the angular correction (Eq. 2.26), k_b1 the unkinked k_b*
     pi: float
     max_abs_strain: float
     t_settled: float  # end of the start-up transient (10 relaxation times)

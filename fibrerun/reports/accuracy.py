@@ -98,7 +98,13 @@ def accuracy_section(results, fig_dir) -> tuple[list[Block], list[figs.Plotted]]
                                        "(dotted: the reference's own uncertainty)"))
     blocks.append(Figure(made[1].path, "The same against element-steps"))
     blocks.append(Table(["trial", "scheme", "observed order"], orders,
-                        "Observed order of convergence in TG (in dt; in tol for the adaptive scheme)"))
+                        "Observed order of convergence in TG (in dt; in tol for the adaptive scheme); nan where fewer "
+                        "than two runs stand ten times above the reference's uncertainty (the thesis scheme's steps, "
+                        "bound by stability, already give TG to that level)"))
+    blocks.append(Paragraph(
+        "Orders above the nominal 1 for li-euler come from TG being a difference of two crossing times, whose "
+        "first-order errors largely cancel; the phi error of the trajectories (last column of the table below) "
+        "shows the schemes' own orders."))
     blocks.append(Table(["trial", "scheme", "step", "steps", "wall s", "TG", "error in TG", "max phi error (deg)"], table,
                         "Every run of the accuracy campaign"))
     return blocks, made

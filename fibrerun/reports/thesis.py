@@ -421,7 +421,8 @@ def build_thesis_report(results: dict[str, CampaignResults], out_dir: Path) -> t
     b.append(Paragraph(f"fibrerun {__version__}, commit {git_commit()}; {platform.platform()}, {os.cpu_count()} cores, "
                        f"Python {platform.python_version()}."))
     rows = [[name, str(len(r.rows)), f"{r.compute_s:.1f}", f"{r.elapsed_s:.1f}"] for name, r in results.items()]
-    b.append(Table(["campaign", "jobs", "compute s (sum of jobs)", "elapsed s"], rows, "Wall time per campaign"))
+    b.append(Table(["campaign", "jobs", "compute s (sum of jobs)", "first start to last finish s"], rows,
+                   "Wall time per campaign (the last column spans reruns where jobs were added later)"))
 
     out_dir.mkdir(parents=True, exist_ok=True)
     (fig_dir / "unused.png").unlink(missing_ok=True)
@@ -502,10 +503,10 @@ def explanations(flags: Flags, results, s1, s3, bend) -> list[Block]:
         d = s3["3d"]
         out.append(Paragraph(
             f"**Period of 3(d).** The thesis estimated it by eye from centreline plots (Sec. 3.3.1: 'the fibre estimated "
-            f"to represent the phi = 180 deg position'); fibrerun's t180 = {d['t180']:.1f} is step-resolved. The "
-            f"convergence table shows fibrerun's {d['TG']:.2f} is converged in dt, so the {pct(rel(d['TG'], 210.0))} is the "
-            f"thesis's reading of its plots (an error of {d['TG'] / 2 - 105:.1f} t* in locating phi = 180 deg gives it), "
-            f"not the model or its time step."))
+            f"to represent the phi = 180 deg position'; 'deformation ... made it difficult to identify the exact angle'). "
+            f"fibrerun's crossings are step-resolved and its {d['TG']:.2f} is converged in dt (table above), so the "
+            f"{pct(rel(d['TG'], 210.0))} is not the model's time step. With TG = 2 (t360 - t180), placing phi = 180 deg "
+            f"{(d['TG'] - 210.0) / 2:.1f} t* late would give the published 210; the frames of Fig. 3.21 are 2 t* apart."))
     if "frames" in whys:
         out.append(Paragraph(
             "**Time near the flow direction, 1(a).** fibrerun counts recorded frames (every 0.1 t*) over the first turn, "

@@ -254,7 +254,6 @@ class ResolvedScene:
             dt_crot=dt / c.C_rot,
             drag_t=6.0 * c.pi,
             drag_r=8.0 * c.pi,
-            kb1=float(c.k_b),
             kg=c.k_b / c.C_rot,
             pi=float(c.pi),
             max_abs_strain=float(self.scene.guard.max_abs_strain),

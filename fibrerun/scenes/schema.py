@@ -240,6 +240,9 @@ class Scene(_Strict):
             raise At("effects", "without inertia and drag nothing sets the velocities")
         if "inextensible" in self.effects and "stretching" in self.effects:
             raise At("effects", "bonds are springs (stretching) or constrained (inextensible), not both")
+        if "angular_correction" in self.effects and not explicit:
+            raise At("effects", "the angular correction is the listing's velocity kick after the no-slip impulse of "
+                                "the thesis scheme; the implicit schemes keep rolling by the exact no-slip condition")
         if "inextensible" in self.effects and explicit:
             raise At("effects", "inextensible bonds need an implicit scheme (li-euler or li-bdf2)")
         if self.motion == "rigid" and "angular_correction" in self.effects:

@@ -130,3 +130,12 @@ def test_adaptive_needs_li_euler_and_no_dt():
         load_scene(scene(integrator={"scheme": "li-bdf2", "adaptive": {"tol": 1e-6}}))
     with pytest.raises(SceneError, match="one of them"):
         load_scene(scene(integrator={"scheme": "li-euler", "dt": 0.01, "adaptive": {"tol": 1e-6}}))
+
+
+def test_angular_correction_belongs_to_the_thesis_scheme():
+    """The listing's correction is a velocity kick after its no-slip impulse; inside an exactly
+    constrained implicit step it would act on the body's rotation (a fibre then stalls at 72 deg)."""
+    from fibrerun import SceneError
+
+    with pytest.raises(SceneError, match="angular correction is the listing's"):
+        load_scene(scene(effects=["drag", "inertia", "stretching", "bending", "no_slip", "angular_correction"]))

@@ -50,7 +50,7 @@ def test_trial_3a_rigid():
     (1e4, 10, [], ["drag", "inertia", "stretching", "bending", "no_slip", "angular_correction"], "chain"),
 ])
 def test_auto_motion(k_el, n, kinks, effects, expected):
-    extra = {"effects": effects} if effects else {}
+    extra = {"effects": effects, "integrator": {"scheme": "thesis", "dt": 1e-5}} if effects else {}
     data = scene("auto", n=n, k_el=k_el, **extra)
     data["fibre"]["kinks"] = kinks
     resolved = load_scene(data)
@@ -61,4 +61,5 @@ def test_auto_motion(k_el, n, kinks, effects, expected):
 
 def test_rigid_with_angular_correction_is_refused():
     with pytest.raises(SceneError, match="no angular correction"):
-        load_scene(scene("rigid", effects=["drag", "inertia", "stretching", "bending", "no_slip", "angular_correction"]))
+        load_scene(scene("rigid", effects=["drag", "inertia", "stretching", "bending", "no_slip", "angular_correction"],
+                         integrator={"scheme": "thesis", "dt": 1e-5}))
