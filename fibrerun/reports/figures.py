@@ -77,12 +77,9 @@ def orientation_against_jeffery(trajs: dict[str, Trajectory], r_e_thesis: float,
     return _save(fig, path)
 
 
-def centrelines(traj: Trajectory, times: list[float], path: Path, title: str, *, moving: bool = False,
-                spread: float = 0.0, kink_bond: int | None = None, ax=None) -> Plotted | None:
-    """Figs. 3.17, 3.20, 3.21, 3.24: the fibre's centreline at chosen times."""
-    own = ax is None
-    if own:
-        fig, ax = plt.subplots(figsize=(7, 4))
+def draw_centrelines(ax, traj: Trajectory, times: list[float], title: str, *, moving: bool = False,
+                     spread: float = 0.0, kink_bond: int | None = None) -> None:
+    """The fibre's centreline at chosen times, into ``ax`` (Figs. 3.17, 3.20, 3.21, 3.24)."""
     length = 2.0 * traj.x.shape[1]
     for k, t in enumerate(times):
         i = _nearest(traj, t)
@@ -95,7 +92,13 @@ def centrelines(traj: Trajectory, times: list[float], path: Path, title: str, *,
     ax.set_title(title, fontsize=9)
     ax.set_xlabel("x / L")
     ax.set_ylabel("y / L")
-    return _save(ax.figure, path) if own else None
+
+
+def centrelines(traj: Trajectory, times: list[float], path: Path, title: str, **kwargs) -> Plotted:
+    """One figure of centrelines (``draw_centrelines``), written to ``path``."""
+    fig, ax = plt.subplots(figsize=(7, 4))
+    draw_centrelines(ax, traj, times, title, **kwargs)
+    return _save(fig, path)
 
 
 def shapes_at(trajs: dict[str, Trajectory], times: dict[str, float], path: Path, title: str) -> Plotted:

@@ -327,8 +327,8 @@ def build_thesis_report(results: dict[str, CampaignResults], out_dir: Path) -> t
         fig, axes = figs.plt.subplots(len(trials), 1, figsize=(9, 2.6 * len(trials)))
         for ax, t in zip(np.atleast_1d(axes), trials):
             times = list(np.linspace(s3[t]["t180"] - span / 2, s3[t]["t180"] + span / 2, count))
-            figs.centrelines(trajs3[t], times, fig_dir / "unused.png", f"{t}: t* = {times[0]:.0f} to {times[-1]:.0f}",
-                             moving=True, spread=0.6, ax=ax)
+            figs.draw_centrelines(ax, trajs3[t], times, f"{t}: t* = {times[0]:.0f} to {times[-1]:.0f}",
+                                  moving=True, spread=0.6)
         made.append(figs._save(fig, fig_dir / f"fig-{fig_name}.png"))
         b.append(Figure(made[-1].path, f"Fig. {fig_name}: centrelines through the tumble (phi = 180 deg in the middle), "
                                        "seen from the point moving with the fluid, shifted to the right in time"))
@@ -350,8 +350,7 @@ def build_thesis_report(results: dict[str, CampaignResults], out_dir: Path) -> t
         traj = results["series4"].trajectory(t)
         times = list(np.linspace(s4[t]["t180"] - 6.0, s4[t]["t180"] + 6.0, 13))
         bond = results["series4"].campaign.jobs[("4a", "4b", "4c", "4d", "4e").index(t)].resolved.kink_bonds[0][0]
-        figs.centrelines(traj, times, fig_dir / "unused.png", f"{t}: kink at bond {bond}", moving=True, spread=0.6,
-                         kink_bond=bond, ax=ax)
+        figs.draw_centrelines(ax, traj, times, f"{t}: kink at bond {bond}", moving=True, spread=0.6, kink_bond=bond)
     made.append(figs._save(fig, fig_dir / "fig-3.24.png"))
     b.append(Figure(made[-1].path, "Fig. 3.24: kinked fibres through the tumble; triangles mark the kink"))
 
@@ -425,7 +424,6 @@ def build_thesis_report(results: dict[str, CampaignResults], out_dir: Path) -> t
                    "Wall time per campaign (the last column spans reruns where jobs were added later)"))
 
     out_dir.mkdir(parents=True, exist_ok=True)
-    (fig_dir / "unused.png").unlink(missing_ok=True)
     write_text_atomic(out_dir / "thesis.md", to_markdown(b, out_dir))
     write_text_atomic(out_dir / "thesis.html", to_html(b, "Wherrett (1996) reproduced with fibrerun"))
     return [out_dir / "thesis.md", out_dir / "thesis.html", *(p.path for p in made)], made
