@@ -28,8 +28,25 @@ from fibrerun.kernels.guard import (
 )
 from fibrerun.kernels.implicit import SINGULAR, make_implicit_advance, system_shape
 from fibrerun.kernels.rigid import make_rigid_advance
-from fibrerun.kernels.stepping import DIVERGED, STOPPED, StepConstants
-from fibrerun.kernels.thesis import N_STATE, N_WORK, THETA, X, Y, make_thesis_advance
+from fibrerun.kernels.stepping import DIVERGED, RUNNING, STOPPED, StepConstants
+from fibrerun.kernels.thesis import (
+    DT_CROT,
+    DT_CTR,
+    INV_CROT,
+    INV_CTR,
+    KG,
+    N_COEF,
+    N_LANE,
+    N_STATE,
+    N_WORK,
+    STOP_ANGLE,
+    STOP_QUARTERS,
+    T_SETTLED,
+    THETA,
+    X,
+    Y,
+    make_thesis_advance,
+)
 from fibrerun.stability import StabilityWarning
 from fibrerun.observables.orientation import crossing_summary
 from fibrerun.observables.translation import centroid_lag
@@ -37,6 +54,9 @@ from fibrerun.scenes.resolve import ResolvedScene
 
 CHUNK_T = 1.0
 """t* advanced per kernel call when no frames are recorded (keeps Ctrl-C responsive)."""
+
+MAX_LANES = 16
+"""Most fibres advanced together by the thesis scheme's batched kernel."""
 
 
 class NumericalInstability(RuntimeError):
@@ -107,15 +127,37 @@ class RunResult:
         return self.summary["status"]
 
 
+def uses_lanes(resolved: ResolvedScene) -> bool:
+    """True if the scene runs on the thesis scheme's lane kernel (which can batch fibres)."""
+    return resolved.scene.integrator.scheme == "thesis" and not resolved.rigid
+
+
+def lane_key(resolved: ResolvedScene) -> tuple | None:
+    """Scenes with equal keys can share one batched thesis-scheme kernel call; None if the
+    scene cannot be batched. What may differ within a batch: fibre constants and kinks,
+    fluid, start, stop."""
+    if not uses_lanes(resolved):
+        return None
+    scene = resolved.scene
+    return (resolved.elements, resolved.dt, resolved.effects, scene.integrator.tridiagonal,
+            float(resolved.constants.pi), scene.guard.max_abs_strain, scene.record.every if scene.record else None)
+
+
+def _thesis_kernel(resolved: ResolvedScene, batched: bool):
+    e = resolved.effects
+    return make_thesis_advance("drag" in e, "stretching" in e, "bending" in e, "no_slip" in e,
+                               "angular_correction" in e, resolved.scene.integrator.tridiagonal == "listing", batched)
+
+
 def _advance_kernel(resolved: ResolvedScene):
-    """The compiled kernel for the scene's scheme and effects."""
+    """The compiled kernel for the scene's scheme and effects (the implicit and rigid
+    schemes; the thesis scheme runs through ``run_scenes``)."""
     e = resolved.effects
     scheme = resolved.scene.integrator.scheme
     if resolved.rigid:
         return make_rigid_advance("inertia" in e)
     if scheme == "thesis":
-        return make_thesis_advance("drag" in e, "stretching" in e, "bending" in e, "no_slip" in e,
-                                   "angular_correction" in e, resolved.scene.integrator.tridiagonal == "listing")
+        raise ValueError("the thesis scheme's kernel takes lane arguments: see _thesis_kernel, _lane_args")
     return make_implicit_advance(scheme == "li-bdf2", "drag" in e, "inertia" in e, "stretching" in e,
                                  "inextensible" in e, "bending" in e, "no_slip" in e, resolved.adaptive)
 
@@ -140,10 +182,15 @@ class KernelArgs(NamedTuple):
     failure: np.ndarray
 
 
-def compile_kernel(resolved: ResolvedScene) -> float:
-    """Compile (or load from the disk cache) the scene's kernel; returns the seconds taken."""
+def compile_kernel(resolved: ResolvedScene, batched: bool = False) -> float:
+    """Compile (or load from the disk cache) the scene's kernel; returns the seconds taken.
+
+    ``batched`` asks for the thesis scheme's many-fibre variant."""
     tic = time.perf_counter()
-    _advance_kernel(resolved)(*_kernel_args(resolved), 0, 0.0)
+    if uses_lanes(resolved):
+        _thesis_kernel(resolved, batched)(*_lane_args([resolved]), 0)
+    else:
+        _advance_kernel(resolved)(*_kernel_args(resolved), 0, 0.0)
     return time.perf_counter() - tic
 
 
@@ -180,20 +227,179 @@ def _kernel_args(resolved: ResolvedScene) -> KernelArgs:
                       orient, counters, crossing_t, np.full_like(crossing_t, np.nan), extremes, np.zeros(5))
 
 
+class LaneArgs(NamedTuple):
+    """The arguments of the thesis scheme's kernel but ``n_steps`` (see ``make_thesis_advance``):
+    B fibres lane-minor, per-fibre rows first axis B."""
+
+    state: np.ndarray
+    coef: np.ndarray
+    ks: np.ndarray
+    kb: np.ndarray
+    alpha: np.ndarray
+    npi: np.ndarray
+    work: np.ndarray
+    consts: StepConstants
+    lane: np.ndarray
+    orient: np.ndarray
+    counters: np.ndarray
+    crossing_t: np.ndarray
+    crossing_defl: np.ndarray
+    extremes: np.ndarray
+    failure: np.ndarray
+    status: np.ndarray
+
+    @property
+    def lanes(self) -> int:
+        return self.status.size
+
+    def fibre(self, array: np.ndarray, b: int) -> np.ndarray:
+        """Fibre b's part of a lane-minor array (rows kept), as a contiguous copy."""
+        return np.ascontiguousarray(array.reshape(*array.shape[:-1], -1, self.lanes)[..., b])
+
+    def keep(self, lanes: list[int]) -> LaneArgs:
+        """The arguments for the given fibres only, in that order."""
+        def pick(array):
+            return np.ascontiguousarray(array.reshape(*array.shape[:-1], -1, self.lanes)[..., lanes]).reshape(
+                *array.shape[:-1], -1)
+        per_element = (self.state, self.coef, self.ks, self.kb, self.alpha, self.npi, self.work)
+        per_fibre = (self.lane, self.orient, self.counters, self.crossing_t, self.crossing_defl, self.extremes,
+                     self.failure, self.status)
+        return LaneArgs(*(pick(a) for a in per_element), self.consts, *(np.ascontiguousarray(a[lanes]) for a in per_fibre))
+
+
+def _interleave(arrays: list[np.ndarray]) -> np.ndarray:
+    """Per-fibre arrays (..., L) to one lane-minor array (..., L B)."""
+    stacked = np.stack(arrays, axis=-1)
+    return np.ascontiguousarray(stacked.reshape(*stacked.shape[:-2], -1))
+
+
+def _lane_args(resolveds: list[ResolvedScene]) -> LaneArgs:
+    """Freshly allocated thesis-kernel arguments for fibres of one lane key, from their starts."""
+    singles = [_kernel_args(r) for r in resolveds]
+    n = resolveds[0].elements
+    coef, lane = [], []
+    for r, a in zip(resolveds, singles):
+        c = a.consts
+        rows = np.empty((N_COEF, n))
+        rows[DT_CTR], rows[DT_CROT], rows[INV_CTR], rows[INV_CROT], rows[KG] = (
+            c.dt_ctr, c.dt_crot, c.inv_ctr, c.inv_crot, c.kg)
+        coef.append(rows)
+        row = np.empty(N_LANE)
+        row[T_SETTLED], row[STOP_ANGLE], row[STOP_QUARTERS] = c.t_settled, c.stop_angle, float(c.stop_quarters)
+        lane.append(row)
+    slots = max(a.crossing_t.size for a in singles)
+
+    def padded(array):
+        return np.concatenate([array, np.full(slots - array.size, np.nan)])
+
+    return LaneArgs(
+        _interleave([a.state for a in singles]), _interleave(coef), _interleave([a.ks for a in singles]),
+        _interleave([a.kb for a in singles]), _interleave([a.alpha for a in singles]),
+        _interleave([a.npi for a in singles]), np.zeros((N_WORK, (n + 1) * len(resolveds))), singles[0].consts,
+        np.stack(lane), np.stack([a.orient for a in singles]), np.stack([a.counters for a in singles]),
+        np.stack([padded(a.crossing_t) for a in singles]), np.stack([padded(a.crossing_defl) for a in singles]),
+        np.stack([a.extremes for a in singles]), np.stack([a.failure for a in singles]),
+        np.zeros(len(resolveds), dtype=np.int64))
+
+
+def _warn_unstable(resolved: ResolvedScene) -> None:
+    if resolved.stable_dt is not None and resolved.dt > resolved.stable_dt:
+        warnings.warn(f"dt = {resolved.dt:.3g} is above the thesis scheme's stable step, about {resolved.stable_dt:.3g} "
+                      f"(fibrerun.stability); expect a divergence", StabilityWarning, stacklevel=3)
+
+
+def run_scenes(resolveds: list[ResolvedScene]) -> list[RunResult]:
+    """Simulate several scenes, batching those the thesis scheme can advance together.
+
+    Scenes with the same ``lane_key`` go through one batched kernel, up to ``MAX_LANES``
+    at a time; the others run one by one. Each result equals ``run_scene`` of its scene,
+    bit for bit; ``wall_s`` is then the fibre's share of its batch's time, and
+    ``lanes`` says how many fibres shared the kernel at the start.
+    """
+    results: list[RunResult | None] = [None] * len(resolveds)
+    groups: dict[tuple, list[int]] = {}
+    for i, r in enumerate(resolveds):
+        key = lane_key(r)
+        if key is None:
+            results[i] = run_scene(r)
+        else:
+            groups.setdefault(key, []).append(i)
+    for members in groups.values():
+        for start in range(0, len(members), MAX_LANES):
+            chunk = members[start:start + MAX_LANES]
+            for i, result in zip(chunk, _run_lanes([resolveds[i] for i in chunk])):
+                results[i] = result
+    return results
+
+
+def _run_lanes(resolveds: list[ResolvedScene]) -> list[RunResult]:
+    """The thesis scheme for fibres of one lane key, retiring each as it ends."""
+    for r in resolveds:
+        _warn_unstable(r)
+    first = resolveds[0]
+    batched = len(resolveds) > 1
+    compile_s = compile_kernel(first, batched)
+    advance = _thesis_kernel(first, batched)
+    args = _lane_args(resolveds)
+    record = first.scene.record
+    chunk = max(1, round(record.every / first.dt)) if record else max(1, round(CHUNK_T / first.dt))
+    active = list(range(len(resolveds)))
+    frames: list[list[np.ndarray]] = [[args.fibre(args.state[[X, Y, THETA]], b)] for b in active]
+    frames_t: list[list[float]] = [[0.0] for _ in active]
+    wall = [0.0] * len(resolveds)
+    results: list[RunResult | None] = [None] * len(resolveds)
+    while active:
+        step = int(args.counters[0, 0])
+        target = min(min(resolveds[i].total_steps for i in active), (step // chunk + 1) * chunk)
+        tic = time.perf_counter()
+        advance(*args, target - step)
+        share = (time.perf_counter() - tic) / len(active)
+        step = int(args.counters[0, 0])
+        ended = []
+        for b, i in enumerate(active):
+            wall[i] += share
+            running = args.status[b] == RUNNING
+            if record and running and (step % chunk == 0 or step == resolveds[i].total_steps):
+                frames_t[i].append(step * first.dt)
+                frames[i].append(args.fibre(args.state[[X, Y, THETA]], b))
+            if not running or step >= resolveds[i].total_steps:
+                ended.append(b)
+                results[i] = _lane_result(resolveds[i], args, b, frames_t[i], frames[i], wall[i], compile_s,
+                                          len(resolveds))
+        if ended:
+            keep = [b for b in range(len(active)) if b not in ended]
+            active = [active[b] for b in keep]
+            if active:
+                args = args.keep(keep)
+    return results
+
+
+def _lane_result(resolved: ResolvedScene, args: LaneArgs, b: int, frames_t: list[float], frames: list[np.ndarray],
+                 wall_s: float, compile_s: float, lanes: int) -> RunResult:
+    state = args.fibre(args.state, b)
+    slots = _crossing_slots(resolved)
+    t_final = int(args.counters[b, 0]) * resolved.dt
+    if resolved.scene.record and frames_t[-1] != t_final:
+        frames_t.append(t_final)
+        frames.append(state[[X, Y, THETA]].copy())
+    return _result(resolved, int(args.status[b]), state, args.counters[b], args.crossing_t[b, :slots],
+                   args.crossing_defl[b, :slots], args.extremes[b], args.failure[b], t_final, frames_t, frames,
+                   wall_s, compile_s, lanes)
+
+
 def run_scene(resolved: ResolvedScene) -> RunResult:
     """Simulate a resolved scene to its stop; a divergence is a result, not an exception.
 
     An explicit time step above the scheme's stability bound is warned about
     (``StabilityWarning``) before the run.
     """
-    n = resolved.elements
-    if resolved.stable_dt is not None and resolved.dt > resolved.stable_dt:
-        warnings.warn(f"dt = {resolved.dt:.3g} is above the thesis scheme's stable step, about {resolved.stable_dt:.3g} "
-                      f"(fibrerun.stability); expect a divergence", StabilityWarning, stacklevel=2)
+    if uses_lanes(resolved):
+        return _run_lanes([resolved])[0]
+    _warn_unstable(resolved)
     compile_s = compile_kernel(resolved)
     advance = _advance_kernel(resolved)
     args = _kernel_args(resolved)
-    state, counters, extremes, failure = args.state, args.counters, args.extremes, args.failure
+    state, counters = args.state, args.counters
 
     record = resolved.scene.record
     total = resolved.total_steps
@@ -225,14 +431,22 @@ def run_scene(resolved: ResolvedScene) -> RunResult:
     if record and frames_t[-1] != t_final:
         frames_t.append(t_final)
         frames.append(state[[X, Y, THETA]].copy())
+    return _result(resolved, code, state, counters, args.crossing_t, args.crossing_defl, args.extremes, args.failure,
+                   t_final, frames_t, frames, wall_s, compile_s, 1)
 
+
+def _result(resolved: ResolvedScene, code: int, state: np.ndarray, counters: np.ndarray, crossing_t: np.ndarray,
+            crossing_defl: np.ndarray, extremes: np.ndarray, failure: np.ndarray, t_final: float,
+            frames_t: list[float], frames: list[np.ndarray], wall_s: float, compile_s: float, lanes: int) -> RunResult:
+    """The summary of one run from what its kernel left behind."""
+    n = resolved.elements
     steps = int(counters[0])
     instability = None
     if code == DIVERGED:
         quantity = {BOND_STRAIN: "bond strain", SINGULAR: "singular implicit system"}.get(failure[4], "non-finite state")
         instability = NumericalInstability(float(failure[0]), int(failure[1]), int(failure[2]), quantity, float(failure[3]))
     trajectory = None
-    if record:
+    if resolved.scene.record:
         stacked = np.stack(frames)
         trajectory = Trajectory(np.array(frames_t), stacked[:, 0], stacked[:, 1], stacked[:, 2])
 
@@ -241,7 +455,7 @@ def run_scene(resolved: ResolvedScene) -> RunResult:
         "status": "diverged" if instability else "ok",
         "error": str(instability) if instability else None,
         "stop_reason": "diverged" if instability else ("angle" if code == STOPPED else "t_end"),
-        **crossing_summary(args.crossing_t, args.crossing_defl),
+        **crossing_summary(crossing_t, crossing_defl),
         "max_deflection": float(extremes[DEFLECTION_MAX]),
         "max_relative_speed": float(extremes[RELATIVE_SPEED_MAX]),
         "max_profile_pct": 100.0 * float(extremes[PROFILE_MAX]),
@@ -254,6 +468,7 @@ def run_scene(resolved: ResolvedScene) -> RunResult:
         "element_steps": steps * n,
         "wall_s": wall_s,
         "compile_s": compile_s,
+        "lanes": lanes,
         "scheme": resolved.scene.integrator.scheme,
         "dt": None if resolved.adaptive else resolved.dt,
         "adaptive_tol": resolved.scene.integrator.adaptive.tol if resolved.adaptive else None,

@@ -3,8 +3,10 @@
 - Kernels are compiled once in the client before any job starts, then loaded by the workers
   (a LocalCluster's all at once, since they share the client's cache; an external cluster's
   one at a time, since they may compile into a shared folder), so no two compile at once.
-- Jobs go longest first (estimated element-steps); jobs shorter than ``batch_cost`` are
-  grouped so that each task outlasts the scheduler's overhead.
+- Jobs that the thesis scheme can advance together (same N, dt, effects: ``lane_key``) go
+  to one task as one batched kernel, up to ``MAX_LANES`` fibres, split so that every worker
+  gets a share; tasks go longest first (estimated element-steps); other jobs shorter than
+  ``batch_cost`` are grouped so that each task outlasts the scheduler's overhead.
 - Tasks go out through a bounded window; each job's row is written as it arrives,
   atomically, by the client alone, so a crash or Ctrl-C loses at most the jobs in flight.
 - A job that diverges is a result (``diverged``); one that raises is ``failed``; neither
@@ -33,20 +35,15 @@ def _now() -> dt.datetime:
     return dt.datetime.now(dt.timezone.utc)
 
 
-def run_job(job_id: str, trial: str, params: dict, scene: dict) -> dict[str, Any]:
-    """Run one job (worker side). Never raises: a failure is a row with status ``failed``."""
+def _job_row(job_id: str, trial: str, run, started: dt.datetime | None = None) -> dict[str, Any]:
+    """Run one job through ``run`` (a callable giving its RunResult) into a result row."""
     from fibrerun.provenance import provenance
-    from fibrerun.scenes.resolve import load_scene
-    from fibrerun.simulation import run_scene
 
-    started = _now()
+    started = started or _now()
     row: dict[str, Any] = {"job_id": job_id, "trial": trial}
     trajectory = None
     try:
-        resolved = load_scene(scene, name=f"job {job_id}")
-        if resolved.hash != job_id:
-            raise RuntimeError(f"the worker resolved job {job_id} to {resolved.hash}: versions differ")
-        result = run_scene(resolved)
+        result = run()
         row.update(result.summary)
         if result.trajectory is not None:
             trajectory = result.trajectory.to_table({"job_id": job_id})
@@ -57,25 +54,65 @@ def run_job(job_id: str, trial: str, params: dict, scene: dict) -> dict[str, Any
     return {"row": row, "trajectory": trajectory}
 
 
+def _resolve(job_id: str, scene: dict):
+    from fibrerun.scenes.resolve import load_scene
+
+    resolved = load_scene(scene, name=f"job {job_id}")
+    if resolved.hash != job_id:
+        raise RuntimeError(f"the worker resolved job {job_id} to {resolved.hash}: versions differ")
+    return resolved
+
+
+def run_job(job_id: str, trial: str, params: dict, scene: dict) -> dict[str, Any]:
+    """Run one job (worker side). Never raises: a failure is a row with status ``failed``."""
+    from fibrerun.simulation import run_scene
+
+    return _job_row(job_id, trial, lambda: run_scene(_resolve(job_id, scene)))
+
+
 def run_batch(specs: list[tuple]) -> list[dict[str, Any]]:
-    """Run a group of jobs in one task (worker side)."""
+    """Run a group of jobs in one task (worker side); fibres of one lane key share a batched
+    kernel. If the batch as a whole fails, each job is run (and fails) on its own."""
+    from fibrerun.simulation import run_scenes
+
+    if len(specs) > 1:
+        started = _now()
+        try:
+            resolved = [_resolve(spec[0], spec[3]) for spec in specs]
+            results = run_scenes(resolved)
+        except Exception:  # find out which job it was: run them one by one
+            pass
+        else:
+            return [_job_row(spec[0], spec[1], lambda r=r: r, started) for spec, r in zip(specs, results)]
     return [run_job(*spec) for spec in specs]
 
 
-def warm_kernels(scenes: list[dict]) -> float:
-    """Compile or load every distinct kernel the scenes need; returns the seconds taken."""
+def warm_kernels(scenes: list[tuple[dict, bool]]) -> float:
+    """Compile or load every distinct kernel the (scene, batched) pairs need; returns the
+    seconds taken."""
     from fibrerun.scenes.resolve import load_scene
     from fibrerun.simulation import compile_kernel
 
-    return sum(compile_kernel(load_scene(scene)) for scene in scenes)
+    return sum(compile_kernel(load_scene(scene), batched) for scene, batched in scenes)
 
 
-def batches(jobs: list[Job], batch_cost: float) -> list[list[Job]]:
-    """Longest first; jobs cheaper than ``batch_cost`` packed into groups of about that cost."""
-    ordered = sorted(jobs, key=lambda j: j.cost, reverse=True)
+def batches(jobs: list[Job], batch_cost: float, workers: int = 1) -> list[list[Job]]:
+    """Tasks, longest first: fibres of one lane key together (``lane_groups``), the other
+    jobs alone, or packed into groups of about ``batch_cost`` when cheaper than that."""
+    from fibrerun.simulation import lane_key
+
+    by_key: dict[tuple, list[Job]] = {}
+    for job in jobs:
+        by_key.setdefault(lane_key(job.resolved) or ("alone", job.id), []).append(job)
     groups: list[list[Job]] = []
+    singles: list[Job] = []
+    for members in by_key.values():
+        if len(members) == 1:
+            singles.extend(members)
+        else:
+            groups.extend(lane_groups(members, workers))
     current: list[Job] = []
-    for job in ordered:
+    for job in sorted(singles, key=lambda j: j.cost, reverse=True):
         if job.cost >= batch_cost:
             groups.append([job])
             continue
@@ -88,13 +125,32 @@ def batches(jobs: list[Job], batch_cost: float) -> list[list[Job]]:
     return sorted(groups, key=lambda g: sum(j.cost for j in g), reverse=True)
 
 
-def kernel_representatives(jobs: list[Job]) -> list[dict]:
-    """One scene per distinct compiled kernel among the jobs."""
-    seen: dict[tuple, dict] = {}
-    for job in jobs:
-        scene = job.resolved.scene
-        key = (frozenset(scene.effects), scene.integrator.scheme, scene.integrator.tridiagonal)
-        seen.setdefault(key, scene.model_dump(mode="json"))
+def lane_groups(jobs: list[Job], workers: int) -> list[list[Job]]:
+    """Split jobs of one lane key into batches of similar length: at most ``MAX_LANES``
+    fibres each, and at least one batch per worker while there are jobs to share."""
+    from fibrerun.simulation import MAX_LANES
+
+    ordered = sorted(jobs, key=lambda j: j.cost, reverse=True)
+    count = max(-(-len(ordered) // MAX_LANES), min(workers, len(ordered)))
+    size, extra = divmod(len(ordered), count)  # the first ``extra`` batches get one more
+    bounds = [0]
+    for k in range(count):
+        bounds.append(bounds[-1] + size + (k < extra))
+    return [ordered[a:b] for a, b in zip(bounds, bounds[1:])]
+
+
+def kernel_representatives(groups: list[list[Job]]) -> list[tuple[dict, bool]]:
+    """One (scene, batched) pair per distinct compiled kernel among the tasks."""
+    from fibrerun.simulation import lane_key
+
+    seen: dict[tuple, tuple[dict, bool]] = {}
+    for group in groups:
+        for job in group:
+            scene = job.resolved.scene
+            batched = len(group) > 1 and lane_key(job.resolved) is not None
+            key = (frozenset(scene.effects), scene.integrator.scheme, scene.integrator.tridiagonal, job.resolved.rigid,
+                   batched)
+            seen.setdefault(key, (scene.model_dump(mode="json"), batched))
     return list(seen.values())
 
 
@@ -140,10 +196,11 @@ def run_campaign(
     metadata = {"campaign": campaign.name, "campaign_hash": campaign.hash, "campaign_source": campaign.source,
                 "campaign_text": campaign.text}
     by_id = {job.id: job for job in todo}
-    representatives = kernel_representatives(todo)
+    client, cluster = _open_client(workers, scheduler)
+    groups = batches(todo, batch_cost, len(client.scheduler_info()["workers"]))
+    representatives = kernel_representatives(groups)
     warm_kernels(representatives)  # compile here, once: workers only load the cache
 
-    client, cluster = _open_client(workers, scheduler)
     bar = tqdm(total=len(todo), unit="job", disable=not progress, file=sys.stderr, dynamic_ncols=True,
                desc=campaign.name, smoothing=0.1)
     failures = 0
@@ -153,7 +210,6 @@ def run_campaign(
         else:  # a remote cluster's workers may compile into a shared folder: one at a time
             for address in client.scheduler_info()["workers"]:
                 client.run(warm_kernels, representatives, workers=[address])
-        groups = batches(todo, batch_cost)
         window = max(2, 2 * len(client.scheduler_info()["workers"]))
         specs = [[(j.id, j.trial, j.params, j.resolved.scene.model_dump(mode="json")) for j in g] for g in groups]
         queue = iter(specs)

@@ -65,7 +65,8 @@ UNITS = {
     "deflection_at_180": "fibre lengths", "max_deflection": "fibre lengths", "centroid_lag": "fibre lengths",
     "max_relative_speed": "a_o G", "max_profile_pct": "% of fibre length", "strain_min": "1", "strain_max": "1",
     "quadrant_times": "t*", "deflection_at_crossings": "fibre lengths", "dt": "t*", "stable_dt": "t*",
-    "adaptive_tol": "fibre lengths", "wall_s": "s", "compile_s": "s", "element_steps": "element-steps",
+    "adaptive_tol": "fibre lengths", "wall_s": "s (a batched fibre's share of its batch)", "compile_s": "s", "element_steps": "element-steps",
+    "lanes": "fibres advanced together",
 }
 
 _F, _I, _S = pa.float64(), pa.int64(), pa.string()
@@ -80,7 +81,7 @@ COLUMNS: list[tuple[str, pa.DataType]] = [
     ("deflection_at_180", _F), ("deflection_at_crossings", pa.list_(_F)), ("max_deflection", _F), ("max_relative_speed", _F), ("max_profile_pct", _F),
     ("strain_min", _F), ("strain_max", _F), ("centroid_lag", _F), ("t_final", _F), ("stop_reason", _S),
     ("scheme", _S), ("motion_model", _S), ("motion_reason", _S), ("dt", _F), ("adaptive_tol", _F), ("stable_dt", _F),
-    ("steps", _I), ("steps_rejected", _I), ("element_steps", _I), ("wall_s", _F), ("compile_s", _F),
+    ("steps", _I), ("steps_rejected", _I), ("element_steps", _I), ("wall_s", _F), ("compile_s", _F), ("lanes", _I),
     ("fibrerun_version", _S), ("fibrerun_commit", _S), ("numba_version", _S), ("numpy_version", _S),
     ("python_version", _S), ("platform", _S), ("host", _S), ("started_at", _TS), ("finished_at", _TS),
 ]

@@ -33,17 +33,22 @@ def tracked_bond_angle(dx, dy, previous, turns, pi):
 
 
 @kernel
-def angular_correction(x, y, theta, w, alpha, npi, tg, kg, dt, pi):
-    """The listing's correction: subtract ``(t^g_i + t^g_i+1) dt`` from w, ``kg = k_b1 / C_rot``.
+def angular_correction(x, y, theta, w, alpha, npi, tg, kg, dt, pi, lanes=1):
+    """The listing's correction: subtract ``(t^g_i + t^g_i+1) dt`` from w, ``kg = k_b1 / C_rot``
+    per element (lane-minor layout, see ``fibrerun.kernels``).
 
     Uses the positions and angles at the start of the step, as the listing.
     """
     n = x.size
-    for k in range(1, n):
-        alpha[k], npi[k] = tracked_bond_angle(x[k] - x[k - 1], y[k] - y[k - 1], alpha[k], npi[k], pi)
-        tg[k] = kg * (theta[k] + theta[k - 1] - 2.0 * alpha[k])
+    m = n - lanes
+    xl, xr, yl, yr, tl, tr = x[:m], x[lanes:], y[:m], y[lanes:], theta[:m], theta[lanes:]
+    ab, nb, tgb, kgb = alpha[lanes:lanes + m], npi[lanes:lanes + m], tg[lanes:lanes + m], kg[lanes:]
+    for j in range(m):
+        ab[j], nb[j] = tracked_bond_angle(xr[j] - xl[j], yr[j] - yl[j], ab[j], nb[j], pi)
+        tgb[j] = kgb[j] * (tr[j] + tl[j] - 2.0 * ab[j])
+    tgl, tgr = tg[:n], tg[lanes:]
     for i in range(n):
-        w[i] -= (tg[i] + tg[i + 1]) * dt
+        w[i] -= (tgl[i] + tgr[i]) * dt
 
 
 @kernel

@@ -8,7 +8,8 @@ Dimensionless, per element i (App. C):
 
 with ``F^s = -k_s (l - 2)`` and ``T^b = k_b (theta_j - theta_i)`` per bond, so a kink is a
 per-bond factor on k_b. The tangential no-slip force is added afterwards
-(``fibrerun.kernels.noslip``).
+(``fibrerun.kernels.noslip``). Arrays may hold ``lanes`` fibres lane-minor (see
+``fibrerun.kernels``); per-element coefficients are arrays so that fibres may differ.
 """
 
 from __future__ import annotations
@@ -17,35 +18,42 @@ from fibrerun._jit import kernel
 
 
 @kernel
-def spring_forces(length, ks, fs):
+def spring_forces(length, ks, fs, lanes=1):
     """Bond spring force magnitudes ``F^s = -k_s (l - 2)`` (Eq. 2.9), padded arrays."""
-    for k in range(1, length.size - 1):
-        fs[k] = -ks[k] * (length[k] - 2.0)
+    m = length.size - 2 * lanes
+    lb, kb_, fb = length[lanes:lanes + m], ks[lanes:lanes + m], fs[lanes:lanes + m]
+    for j in range(m):
+        fb[j] = -kb_[j] * (lb[j] - 2.0)
 
 
 @kernel
-def bending_torques(theta, kb, tb):
+def bending_torques(theta, kb, tb, lanes=1):
     """Bond bending torques ``k_b (theta_k - theta_k-1)`` (Eq. 2.12), padded arrays."""
-    for k in range(1, theta.size):
-        tb[k] = kb[k] * (theta[k] - theta[k - 1])
+    m = theta.size - lanes
+    tl, tr, kbb, tbb = theta[:m], theta[lanes:], kb[lanes:lanes + m], tb[lanes:lanes + m]
+    for j in range(m):
+        tbb[j] = kbb[j] * (tr[j] - tl[j])
 
 
 @kernel
-def explicit_velocity_update(y, u, v, w, nx, ny, fs, tb, drag_t, drag_r, dt_ctr, dt_crot, drag):
+def explicit_velocity_update(y, u, v, w, nx, ny, fs, tb, drag_t, drag_r, dt_ctr, dt_crot, drag, lanes=1):
     """Advance u, v, w by one explicit Euler step of the accelerations above (Eq. 2.39).
 
-    ``drag_t = 6 pi``, ``drag_r = 8 pi``, ``dt_ctr = dt / C_tr``, ``dt_crot = dt / C_rot``.
-    ``fs`` and ``tb`` are zero where stretching or bending is off; ``drag`` switches the
-    fluid's force and torque. Uses the positions at the start of the step.
+    ``drag_t = 6 pi``, ``drag_r = 8 pi``; ``dt_ctr = dt / C_tr`` and ``dt_crot = dt / C_rot``
+    per element. ``fs`` and ``tb`` are zero where stretching or bending is off; ``drag``
+    switches the fluid's force and torque. Uses the positions at the start of the step.
     """
-    for i in range(y.size):
-        ax = -(nx[i + 1] * fs[i + 1] - nx[i] * fs[i])
-        ay = -(ny[i + 1] * fs[i + 1] - ny[i] * fs[i])
-        aw = tb[i + 1] - tb[i]
+    n = y.size
+    nxl, nxr, nyl, nyr = nx[:n], nx[lanes:], ny[:n], ny[lanes:]
+    fl, fr, tl, tr = fs[:n], fs[lanes:], tb[:n], tb[lanes:]
+    for i in range(n):
+        ax = -(nxr[i] * fr[i] - nxl[i] * fl[i])
+        ay = -(nyr[i] * fr[i] - nyl[i] * fl[i])
+        aw = tr[i] - tl[i]
         if drag:
             ax -= drag_t * (u[i] - y[i])
             ay -= drag_t * v[i]
             aw -= drag_r * (w[i] + 0.5)
-        u[i] += ax * dt_ctr
-        v[i] += ay * dt_ctr
-        w[i] += aw * dt_crot
+        u[i] += ax * dt_ctr[i]
+        v[i] += ay * dt_ctr[i]
+        w[i] += aw * dt_crot[i]

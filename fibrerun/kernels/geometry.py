@@ -12,17 +12,24 @@ from fibrerun._jit import kernel
 
 
 @kernel
-def bond_frames(x, y, nx, ny, length):
-    """Unit normals n_ij (Eq. 2.10) and lengths of the N-1 bonds, into padded arrays."""
-    n = x.size
-    for k in range(1, n):
-        dx = x[k] - x[k - 1]
-        dy = y[k] - y[k - 1]
+def bond_frames(x, y, nx, ny, length, lanes=1):
+    """Unit normals n_ij (Eq. 2.10) and lengths of the N-1 bonds, into padded arrays.
+
+    With ``lanes`` fibres stored lane-minor (element e of fibre b at ``e * lanes + b``),
+    bond k of fibre b is at ``k * lanes + b``. Every loop runs over plain offsets into
+    shifted views, so it vectorises across bonds and fibres alike.
+    """
+    m = x.size - lanes
+    xl, xr, yl, yr = x[:m], x[lanes:], y[:m], y[lanes:]
+    nxb, nyb, lb = nx[lanes:lanes + m], ny[lanes:lanes + m], length[lanes:lanes + m]
+    for j in range(m):
+        dx = xr[j] - xl[j]
+        dy = yr[j] - yl[j]
         r = math.sqrt(dx * dx + dy * dy)
         inv = 1.0 / r
-        nx[k] = dx * inv
-        ny[k] = dy * inv
-        length[k] = r
+        nxb[j] = dx * inv
+        nyb[j] = dy * inv
+        lb[j] = r
 
 
 @kernel

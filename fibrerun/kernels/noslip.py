@@ -10,7 +10,8 @@ An unknown impulse f_k acts at contact k, equal and opposite on its two elements
     v_i -= (nx_i+1 f_i+1 - nx_i f_i) / C_tr
     w_i -= (f_i+1 + f_i) / C_rot
 
-Substituting gives the (N-1) tridiagonal system of App. D, solved every step.
+Substituting gives the (N-1) tridiagonal system of App. D, solved every step. Arrays may
+hold ``lanes`` fibres lane-minor (see ``fibrerun.kernels``).
 """
 
 from __future__ import annotations
@@ -19,24 +20,33 @@ from fibrerun._jit import kernel
 
 
 @kernel
-def noslip_system(u, v, w, nx, ny, inv_ctr, inv_crot, sub, diag, sup, rhs):
-    """Assemble the App. D system for bonds 1..N-1 into arrays of length N-1 (index k-1)."""
-    m = u.size - 1
-    for k in range(1, m + 1):
-        j = k - 1
-        rhs[j] = -((u[k] - u[k - 1]) * ny[k] - nx[k] * (v[k] - v[k - 1]) + (w[k] + w[k - 1]))
-        diag[j] = -2.0 * (nx[k] * nx[k] + ny[k] * ny[k]) * inv_ctr - 2.0 * inv_crot
-        sub[j] = (ny[k - 1] * ny[k] + nx[k] * nx[k - 1]) * inv_ctr - inv_crot
-        sup[j] = (ny[k + 1] * ny[k] + nx[k] * nx[k + 1]) * inv_ctr - inv_crot
+def noslip_system(u, v, w, nx, ny, inv_ctr, inv_crot, sub, diag, sup, rhs, lanes=1):
+    """Assemble the App. D system for bonds 1..N-1 into arrays of length (N-1) lanes.
+
+    Unknown k-1 of fibre b is at ``(k-1) * lanes + b``; ``inv_ctr = 1/C_tr`` and
+    ``inv_crot = 1/C_rot`` per element.
+    """
+    m = u.size - lanes
+    ul, ur, vl, vr, wl, wr = u[:m], u[lanes:], v[:m], v[lanes:], w[:m], w[lanes:]
+    nxb, nyb = nx[lanes:lanes + m], ny[lanes:lanes + m]
+    nxp, nyp, nxn, nyn = nx[:m], ny[:m], nx[2 * lanes:2 * lanes + m], ny[2 * lanes:2 * lanes + m]
+    ic, ir = inv_ctr[lanes:], inv_crot[lanes:]
+    for j in range(m):
+        rhs[j] = -((ur[j] - ul[j]) * nyb[j] - nxb[j] * (vr[j] - vl[j]) + (wr[j] + wl[j]))
+        diag[j] = -2.0 * (nxb[j] * nxb[j] + nyb[j] * nyb[j]) * ic[j] - 2.0 * ir[j]
+        sub[j] = (nyp[j] * nyb[j] + nxb[j] * nxp[j]) * ic[j] - ir[j]
+        sup[j] = (nyn[j] * nyb[j] + nxb[j] * nxn[j]) * ic[j] - ir[j]
 
 
 @kernel
-def apply_tangential_impulse(u, v, w, nx, ny, ft, inv_ctr, inv_crot):
+def apply_tangential_impulse(u, v, w, nx, ny, ft, inv_ctr, inv_crot, lanes=1):
     """Add the velocities due to the contact impulses ``ft`` (padded, ends zero)."""
-    for i in range(u.size):
-        u[i] += (ny[i + 1] * ft[i + 1] - ny[i] * ft[i]) * inv_ctr
-        v[i] -= (nx[i + 1] * ft[i + 1] - nx[i] * ft[i]) * inv_ctr
-        w[i] -= (ft[i + 1] + ft[i]) * inv_crot
+    n = u.size
+    nxl, nxr, nyl, nyr, fl, fr = nx[:n], nx[lanes:], ny[:n], ny[lanes:], ft[:n], ft[lanes:]
+    for i in range(n):
+        u[i] += (nyr[i] * fr[i] - nyl[i] * fl[i]) * inv_ctr[i]
+        v[i] -= (nxr[i] * fr[i] - nxl[i] * fl[i]) * inv_ctr[i]
+        w[i] -= (fr[i] + fl[i]) * inv_crot[i]
 
 
 @kernel

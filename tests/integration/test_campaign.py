@@ -74,6 +74,7 @@ def test_local_cluster_campaign_matches_fibrerun_run(tmp_path):
     assert schema.field("TG").metadata[b"unit"] == b"t*"
     assert schema.metadata[b"campaign"] == b"small" and b"six short jobs" in schema.metadata[b"campaign_text"]
     assert df["fibrerun_version"].notna().all() and df["numba_version"].notna().all()
+    assert (df["lanes"] == 3).all()  # same N, dt and effects: batched by themselves, one batch per worker
 
 
 def test_rerun_skips_done_jobs_and_force_reruns(tmp_path, capsys):

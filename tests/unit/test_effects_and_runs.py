@@ -10,7 +10,7 @@ from hypothesis import strategies as st
 
 from fibrerun import StabilityWarning, load_scene, run_scene
 from fibrerun.kernels.thesis import THETA, U, V, W, X, Y, make_thesis_advance
-from fibrerun.simulation import _advance_kernel, _kernel_args
+from fibrerun.simulation import _lane_args, _thesis_kernel
 
 from ..conftest import TRIAL_1B, merged
 
@@ -22,14 +22,14 @@ def one_step(effects, seed=0, n=8):
     resolved = load_scene(merged(TRIAL_1B, fibre={"elements": n}, effects=effects, stop={"t_end": 1.0},
                                  integrator={"dt": 1e-3}))
     rng = np.random.default_rng(seed)
-    args = _kernel_args(resolved)
+    args = _lane_args([resolved])
     state = args.state
     state[X] += rng.uniform(-0.2, 0.2, n)
     state[Y] += rng.uniform(-0.1, 0.1, n)
     state[THETA] += rng.uniform(-0.1, 0.1, n)
     state[[U, V, W]] = rng.normal(size=(3, n))
     before = state.copy()
-    _advance_kernel(resolved)(*args, 1, 0.0)
+    _thesis_kernel(resolved, False)(*args, 1)
     return before, state, resolved
 
 
@@ -97,7 +97,7 @@ def test_runs_are_bit_for_bit_reproducible_and_type_stable():
     first, second = run_scene(load_scene(scene)), run_scene(load_scene(scene))
     np.testing.assert_array_equal(first.final_state, second.final_state)
     np.testing.assert_array_equal(first.trajectory.x, second.trajectory.x)
-    advance = _advance_kernel(load_scene(scene))
+    advance = _thesis_kernel(load_scene(scene), False)
     assert len(advance.signatures) == 1
 
 

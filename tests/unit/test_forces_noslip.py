@@ -64,7 +64,7 @@ def test_explicit_update_matches_numpy_and_springs_sum_to_zero(n, seed, drag):
     fs, tb = padded(rng.normal(size=n - 1)), padded(rng.normal(size=n - 1))
     dt = 1e-3
     uu, vv, ww = u.copy(), v.copy(), w.copy()
-    explicit_velocity_update(y, uu, vv, ww, nx, ny, fs, tb, 6 * np.pi, 8 * np.pi, dt / C_TR, dt / C_ROT, drag)
+    explicit_velocity_update(y, uu, vv, ww, nx, ny, fs, tb, 6 * np.pi, 8 * np.pi, np.full(n, dt / C_TR), np.full(n, dt / C_ROT), drag)
     spring_x = -(nx[1:] * fs[1:] - nx[:-1] * fs[:-1])
     spring_y = -(ny[1:] * fs[1:] - ny[:-1] * fs[:-1])
     hydro = drag * np.stack([-6 * np.pi * (u - y), -6 * np.pi * v, -8 * np.pi * (w + 0.5)])
@@ -80,7 +80,7 @@ def solve_noslip(x, y, u, v, w):
     nx, ny, _ = frames(x, y)
     ft = np.zeros(n + 1)
     sub, diag, sup = (np.zeros(n - 1) for _ in range(3))
-    noslip_system(u, v, w, nx, ny, 1 / C_TR, 1 / C_ROT, sub, diag, sup, ft[1:n])
+    noslip_system(u, v, w, nx, ny, np.full(n, 1 / C_TR), np.full(n, 1 / C_ROT), sub, diag, sup, ft[1:n])
     solve_exact(sub, diag, sup, ft[1:n])
     return nx, ny, ft
 
@@ -92,7 +92,7 @@ def test_impulse_enforces_no_slip_and_conserves_momentum(n, seed):
     x, y, _, u, v, w = random_chain(rng, n)
     u0, v0 = u.copy(), v.copy()
     nx, ny, ft = solve_noslip(x, y, u, v, w)
-    apply_tangential_impulse(u, v, w, nx, ny, ft, 1 / C_TR, 1 / C_ROT)
+    apply_tangential_impulse(u, v, w, nx, ny, ft, np.full(u.size, 1 / C_TR), np.full(u.size, 1 / C_ROT))
     residual = np.zeros(n - 1)
     noslip_residual(u, v, w, nx, ny, residual)
     assert np.max(np.abs(residual)) < 1e-10
@@ -112,7 +112,7 @@ def test_impulse_conserves_angular_momentum_at_rest_length():
     u, v, w = rng.normal(size=(3, n))
     before = C_TR * np.sum(x * v - y * u) + C_ROT * np.sum(w)
     nx, ny, ft = solve_noslip(x, y, u, v, w)
-    apply_tangential_impulse(u, v, w, nx, ny, ft, 1 / C_TR, 1 / C_ROT)
+    apply_tangential_impulse(u, v, w, nx, ny, ft, np.full(u.size, 1 / C_TR), np.full(u.size, 1 / C_ROT))
     after = C_TR * np.sum(x * v - y * u) + C_ROT * np.sum(w)
     assert after == pytest.approx(before, abs=1e-10)
 
@@ -124,13 +124,13 @@ def test_kernels_agree_with_py_func():
     pairs = []
     for fn in (apply_tangential_impulse, apply_tangential_impulse.py_func):
         uu, vv, ww = u.copy(), v.copy(), w.copy()
-        fn(uu, vv, ww, nx, ny, ft, 1 / C_TR, 1 / C_ROT)
+        fn(uu, vv, ww, nx, ny, ft, np.full(7, 1 / C_TR), np.full(7, 1 / C_ROT))
         pairs.append((uu, vv, ww))
     for a, b in zip(*pairs):
         np.testing.assert_array_equal(a, b)
     out = []
     for fn in (explicit_velocity_update, explicit_velocity_update.py_func):
         uu, vv, ww = u.copy(), v.copy(), w.copy()
-        fn(y, uu, vv, ww, nx, ny, padded(np.ones(6)), padded(np.ones(6)), 18.8, 25.1, 1e-3, 2e-3, True)
+        fn(y, uu, vv, ww, nx, ny, padded(np.ones(6)), padded(np.ones(6)), 18.8, 25.1, np.full(7, 1e-3), np.full(7, 2e-3), True)
         out.append(np.concatenate([uu, vv, ww]))
     np.testing.assert_array_equal(*out)

@@ -1,0 +1,102 @@
+"""The thesis scheme's batched kernel: many fibres in one call, each exactly as if alone."""
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from fibrerun import load_scene, run_scene
+from fibrerun.campaigns.execute import lane_groups
+from fibrerun.kernels.tridiagonal import solve_exact, solve_listing
+from fibrerun.simulation import MAX_LANES, lane_key, run_scenes
+
+from ..conftest import TRIAL_1B, merged
+
+SHORT = merged(TRIAL_1B, integrator={"dt": 1e-4}, stop={"angle_deg": 200.0}, record={"every": 0.7})
+DIFFERENT = [  # all one lane key: fibre, fluid, start and stop may differ
+    SHORT,
+    merged(SHORT, fibre={"youngs_modulus": 400.0}),
+    merged(SHORT, fibre={"wall_ratio": 0.5, "wall_density": 1500.0}),
+    merged(SHORT, fibre={"kinks": [{"at": 0.4, "factor": 0.2}]}),
+    merged(SHORT, start={"tilt_deg": 30.0}),
+    merged(SHORT, stop={"angle_deg": None, "t_end": 9.0}),
+    merged(SHORT, fluid={"shear_rate": 30.0}),
+]
+
+
+def same_result(a, b):
+    for key, value in a.summary.items():
+        if key not in ("wall_s", "compile_s", "lanes"):
+            assert b.summary[key] == value, key
+    np.testing.assert_array_equal(a.final_state, b.final_state)
+    for field in ("t", "x", "y", "theta"):
+        np.testing.assert_array_equal(getattr(a.trajectory, field), getattr(b.trajectory, field))
+
+
+def test_a_batch_gives_each_fibre_its_lone_run_bit_for_bit():
+    resolved = [load_scene(s) for s in DIFFERENT]
+    assert len({lane_key(r) for r in resolved}) == 1
+    batched = run_scenes(resolved)
+    assert [r.summary["lanes"] for r in batched] == [len(DIFFERENT)] * len(DIFFERENT)
+    assert len({r.summary["t_final"] for r in batched}) > 3  # they end at different times
+    for r, b in zip(resolved, batched):
+        alone = run_scene(r)
+        assert alone.summary["lanes"] == 1
+        same_result(alone, b)
+
+
+def test_the_angular_correction_and_listing_solver_batch_too():
+    scenes = [merged(SHORT, effects=[*SHORT["effects"], "angular_correction"], integrator={"tridiagonal": "listing"},
+                     fibre={"youngs_modulus": k}) for k in (100.0, 200.0, 400.0)]
+    batched = run_scenes([load_scene(s) for s in scenes])
+    for s, b in zip(scenes, batched):
+        same_result(run_scene(load_scene(s)), b)
+
+
+def test_a_diverging_fibre_leaves_its_batch_alone():
+    blowup = merged(SHORT, fibre={"youngs_modulus": 1e6})  # 1e6 at dt 1e-4: far above the stable step
+    with pytest.warns(Warning):
+        results = run_scenes([load_scene(s) for s in (SHORT, blowup, DIFFERENT[1])])
+    assert [r.status for r in results] == ["ok", "diverged", "ok"]
+    same_result(run_scene(load_scene(SHORT)), results[0])
+    same_result(run_scene(load_scene(DIFFERENT[1])), results[2])
+
+
+def test_incompatible_scenes_run_apart_in_order():
+    scenes = [SHORT, merged(SHORT, fibre={"elements": 12}), merged(SHORT, integrator={"scheme": "li-bdf2", "dt": 0.01}),
+              DIFFERENT[1]]
+    results = run_scenes([load_scene(s) for s in scenes])
+    assert [r.summary["lanes"] for r in results] == [2, 1, 1, 2]
+    assert [r.summary["N"] for r in results] == [10, 12, 10, 10]
+    assert results[2].summary["scheme"] == "li-bdf2"
+
+
+@settings(max_examples=40, deadline=None)
+@given(n=st.integers(1, 30), lanes=st.integers(2, 9), seed=st.integers(0, 2**32 - 1))
+def test_lane_solves_are_the_lone_solves_bit_for_bit(n, lanes, seed):
+    rng = np.random.default_rng(seed)
+    sub, sup = rng.uniform(-1, 1, (2, n, lanes))
+    diag = -(np.abs(sub) + np.abs(sup) + rng.uniform(0.5, 2.0, (n, lanes)))
+    rhs = rng.normal(size=(n, lanes))
+    for solve in (solve_exact, solve_listing):
+        together = rhs.copy().ravel()
+        solve(sub.ravel(), diag.copy().ravel(), sup.ravel(), together, lanes)
+        for b in range(lanes):
+            alone = rhs[:, b].copy()
+            solve(sub[:, b].copy(), diag[:, b].copy(), sup[:, b].copy(), alone)
+            np.testing.assert_array_equal(together.reshape(n, lanes)[:, b], alone)
+
+
+class _Job:
+    def __init__(self, cost):
+        self.cost = cost
+
+
+@given(jobs=st.integers(1, 80), workers=st.integers(1, 8))
+def test_lane_groups_share_the_workers_and_respect_the_width(jobs, workers):
+    groups = lane_groups([_Job(float(c)) for c in range(jobs)], workers)
+    assert sum(len(g) for g in groups) == jobs
+    assert all(1 <= len(g) <= MAX_LANES for g in groups)
+    assert len(groups) >= min(workers, jobs)
+    costs = [j.cost for g in groups for j in g]
+    assert costs == sorted(costs, reverse=True)  # fibres of like length share a batch
