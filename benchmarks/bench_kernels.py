@@ -1,11 +1,16 @@
-"""Thesis scheme: ns per element-step for N = 10 and 60, with and without the angular
-correction, against the Fortran reconstruction of the listing, measured side by side.
+"""Thesis scheme: time per step of one fibre and per element-step of a batch of fibres, for
+N = 10 and 60, with and without the angular correction, against the Fortran reconstruction
+of the listing (gfortran -O3 -march=native), measured side by side in one run.
 
-Compile time is measured apart: cold (a fresh Numba cache, in a subprocess) and warm
-(loading the on-disk cache). Run times exclude both. Repeats are interleaved
-(ours, baseline, ours, ...) and medians are reported.
+One fibre: fibrerun's ``run_scene`` against the listing, ns per step (issue target: ratio
+at most 0.5). A batch: ``run_scenes`` of ``--lanes`` fibres of the same N and dt (k_el
+differing by 1 % each, as a sweep would), ns per element-step against the listing's ns per
+element-step of one fibre (target: at most 0.25), all on one core.
 
-    python benchmarks/bench_kernels.py [--repeats 3] [--element-steps 3e7]
+Compile time is measured apart: cold (a fresh Numba cache, in a subprocess). Run times
+exclude it. Repeats are interleaved (ours, baseline, ours, ...) and medians are reported.
+
+    python benchmarks/bench_kernels.py [--repeats 3] [--element-steps 3e7] [--lanes 16]
 """
 
 from __future__ import annotations
@@ -45,6 +50,16 @@ def ours(n, k_el, dt, corr, steps):
     return 1e9 * s["wall_s"] / s["steps"]
 
 
+def ours_batched(n, k_el, dt, corr, steps, lanes):
+    """ns per element-step of ``lanes`` fibres advanced together."""
+    from fibrerun import load_scene
+    from fibrerun.simulation import run_scenes
+
+    out = run_scenes([load_scene(scene(n, k_el * (1 + 0.01 * b), dt, corr, steps * dt)) for b in range(lanes)])
+    assert all(r.summary["lanes"] == lanes for r in out)
+    return 1e9 * sum(r.summary["wall_s"] for r in out) / sum(r.summary["element_steps"] for r in out)
+
+
 def cold_compile_s(n, k_el, dt, corr):
     """compile_s of a one-step run in a fresh process with an empty Numba cache."""
     code = ("import json,sys; from fibrerun import load_scene, run_scene; "
@@ -75,26 +90,32 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeats", type=int, default=3)
     parser.add_argument("--element-steps", type=float, default=3e7, help="work per timed run")
+    parser.add_argument("--lanes", type=int, default=16, help="fibres in the batched runs")
     args = parser.parse_args()
     exe = build_listing()
     print(f"# {os.uname().nodename}: {os.cpu_count()} cores; baseline: "
           + (f"gfortran -O3 -march=native {LISTING_SOURCE.name}" if exe else "not available (no gfortran or ../shared)"))
-    header = f"{'case':<12} {'cold compile s':>14} {'ns/step':>9} {'ns/elem-step':>12} {'listing ns/step':>15} {'ratio':>7}"
+    header = (f"{'case':<12} {'cold compile s':>14} {'ns/step':>9} {'listing ns/step':>15} {'ratio':>6} "
+              f"{'batched ns/elem-step':>20} {'listing ns/elem-step':>20} {'ratio':>6}")
     print(header)
     print("-" * len(header))
     for label, n, k_el, dt, corr in CASES:
         steps = int(args.element_steps / n)
         compile_s = cold_compile_s(n, k_el, dt, corr)
-        ours(n, k_el, dt, corr, 1000)  # warm the cache and the caches
-        mine, theirs = [], []
+        ours(n, k_el, dt, corr, 1000)  # warm the caches
+        ours_batched(n, k_el, dt, corr, 100, args.lanes)
+        mine, batched, theirs = [], [], []
         for _ in range(args.repeats):
             mine.append(ours(n, k_el, dt, corr, steps))
+            batched.append(ours_batched(n, k_el, dt, corr, steps // args.lanes, args.lanes))
             if exe:
                 theirs.append(listing(exe, n, k_el, dt, corr, steps))
-        m = statistics.median(mine)
+        m, bt = statistics.median(mine), statistics.median(batched)
         t = statistics.median(theirs) if theirs else float("nan")
-        print(f"{label:<12} {compile_s:>14.2f} {m:>9.1f} {m / n:>12.2f} {t:>15.1f} {m / t:>7.2f}")
-    print("ratio = fibrerun time per step / listing time per step (lower is faster), medians of", args.repeats)
+        print(f"{label:<12} {compile_s:>14.2f} {m:>9.1f} {t:>15.1f} {m / t:>6.2f} {bt:>20.2f} {t / n:>20.2f} "
+              f"{bt / (t / n):>6.2f}")
+    print(f"ratios: fibrerun / listing (lower is faster), medians of {args.repeats}; batched = {args.lanes} fibres "
+          f"in one kernel call, per element-step, on one core")
 
 
 if __name__ == "__main__":

@@ -1,6 +1,7 @@
 """The one place that fixes Numba's options for every fibrerun kernel.
 
-``kernel`` is ``numba.njit`` (nopython) with:
+``kernel`` is ``numba.njit`` (nopython) with (``inlined_kernel`` the same, inlined into its
+callers):
 
 - ``cache=True``: compiled machine code is kept on disk between runs;
 - ``nogil=True``: a kernel releases the GIL, so threads can overlap;
@@ -47,4 +48,13 @@ if not os.environ.get("NUMBA_CACHE_DIR"):
 def kernel(fn):
     """Compile ``fn`` as a fibrerun kernel (nopython, cached, numpy error model)."""
     return njit(**JIT_OPTIONS)(fn)
+
+
+def inlined_kernel(fn):
+    """A kernel that the hot loops call every step: Numba inlines it into its caller.
+
+    A compiled call unpacks every array argument (a few ns each), so a step made of calls
+    with twenty arrays each spent most of its time in calls; inlined, the caller's loop
+    sees the kernel's loops. Still callable on its own, like any kernel."""
+    return njit(inline="always", **JIT_OPTIONS)(fn)
 

@@ -113,31 +113,60 @@ def _job_table(jobs, df=None) -> str:
 
 
 def _cmd_campaign(args) -> int:
-    from fibrerun.campaigns import ResultStore, load_campaign, run_campaign
+    import time
+
+    from fibrerun.campaigns import ResultStore, load_campaign, run_campaigns
     from fibrerun.scenes import SceneError
 
+    if args.out and len(args.file) > 1:
+        print("error: --out takes one campaign; give several a --results root", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    if args.dt is not None and args.scheme is None:
+        print("error: --dt goes with --scheme", file=sys.stderr)
+        return EXIT_BAD_INPUT
     try:
-        campaign = load_campaign(args.file)
+        campaigns = [load_campaign(f) for f in args.file]
+        if args.scheme:
+            overridden = [c.with_integrator(args.scheme, _dt_value(args.dt)) for c in campaigns]
+            for (campaign, kept), original in zip(overridden, campaigns):
+                if kept:
+                    print(f"{original.name}: {', '.join(kept)} kept on the thesis scheme (angular correction or the "
+                          f"listing's solver)", file=sys.stderr)
+            campaigns = [c for c, _ in overridden]
     except SceneError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return EXIT_BAD_INPUT
-    store = ResultStore(Path(args.out) if args.out else Path("results") / campaign.name)
+    stores = [ResultStore(Path(args.out) if args.out else Path(args.results) / c.name) for c in campaigns]
     if args.dry_run:
-        done = store.ok_ids()
-        print(f"{campaign.name}: {len(campaign.jobs)} jobs ({len([j for j in campaign.jobs if j.id in done])} done), "
-              f"{sum(j.cost for j in campaign.jobs):.3e} element-steps estimated; results in {store.root}")
-        print(_job_table(campaign.jobs))
+        for campaign, store in zip(campaigns, stores):
+            done = store.ok_ids()
+            print(f"{campaign.name}: {len(campaign.jobs)} jobs ({len([j for j in campaign.jobs if j.id in done])} done), "
+                  f"{sum(j.cost for j in campaign.jobs):.3e} element-steps estimated; results in {store.root}")
+            print(_job_table(campaign.jobs))
         return EXIT_OK
-    report = run_campaign(campaign, store, workers=args.workers, scheduler=args.scheduler, force=args.force,
-                          progress=not args.no_progress, batch_cost=args.batch_cost)
-    df = store.read()
-    print(_job_table(campaign.jobs, df))
-    print(f"results: {store.results_dir}  ({report.skipped} already done, {len(report.statuses)} run)")
-    if report.interrupted:
+    tic = time.perf_counter()
+    reports = run_campaigns(list(zip(campaigns, stores)), workers=args.workers, scheduler=args.scheduler,
+                            force=args.force, progress=not args.no_progress, batch_cost=args.batch_cost)
+    wall = time.perf_counter() - tic
+    ok = True
+    for campaign, store in zip(campaigns, stores):
+        report = reports[campaign.name]
+        df = store.read()
+        if len(campaigns) > 1:
+            print(f"# {campaign.name}")
+        print(_job_table(campaign.jobs, df))
+        print(f"results: {store.results_dir}  ({report.skipped} already done, {len(report.statuses)} run)")
+        statuses = dict(zip(df["job_id"], df["status"]))
+        ok = ok and all(statuses.get(j.id) == "ok" for j in campaign.jobs)
+    print(f"wall time: {wall:.1f} s for {sum(len(r.statuses) for r in reports.values())} jobs run")
+    if any(r.interrupted for r in reports.values()):
         print("interrupted: finished jobs are saved; run again to resume", file=sys.stderr)
         return EXIT_INTERRUPTED
-    statuses = dict(zip(df["job_id"], df["status"]))
-    return EXIT_OK if all(statuses.get(j.id) == "ok" for j in campaign.jobs) else EXIT_FAILED
+    return EXIT_OK if ok else EXIT_FAILED
+
+
+def _dt_value(text: str | None) -> float | str | None:
+    return text if text in (None, "auto") else float(text)
 
 
 def _cmd_status(args) -> int:
@@ -180,11 +209,15 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--out", metavar="DIR", help="write summary.json, scene.json and trajectory.parquet here")
     run.set_defaults(handler=_cmd_run)
     camp = sub.add_parser("campaign", help="run a campaign (a series of scenes) on dask")
-    camp.add_argument("file", help="campaign YAML file")
+    camp.add_argument("file", nargs="+", help="campaign YAML file(s); several share one cluster, longest jobs first")
     camp.add_argument("--dry-run", action="store_true", help="list the jobs and their estimated cost; run nothing")
     camp.add_argument("--workers", type=int, default=None, help="LocalCluster worker processes (default: one per core)")
     camp.add_argument("--scheduler", metavar="ADDRESS", help="run on an existing dask cluster instead")
-    camp.add_argument("--out", metavar="DIR", help="results folder (default: results/<campaign name>)")
+    camp.add_argument("--out", metavar="DIR", help="results folder of a single campaign (default: RESULTS/<campaign name>)")
+    camp.add_argument("--results", default="results", metavar="ROOT", help="results root, one folder per campaign")
+    camp.add_argument("--scheme", choices=["thesis", "li-euler", "li-bdf2"],
+                      help="run every job with this integrator (where its effects allow); results in <name>.<scheme>")
+    camp.add_argument("--dt", metavar="DT", help="with --scheme: the time step (a number or auto)")
     camp.add_argument("--force", action="store_true", help="rerun jobs that already have an ok row")
     camp.add_argument("--no-progress", action="store_true", help="no progress bar")
     camp.add_argument("--batch-cost", type=float, default=2.0e7, metavar="ELEMENT_STEPS",

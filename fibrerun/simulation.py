@@ -27,6 +27,7 @@ from fibrerun.kernels.guard import (
     STRAIN_MIN,
 )
 from fibrerun.kernels.implicit import SINGULAR, make_implicit_advance, system_shape
+from fibrerun.kernels.orientation import boundary_direction
 from fibrerun.kernels.rigid import make_rigid_advance
 from fibrerun.kernels.stepping import DIVERGED, RUNNING, STOPPED, StepConstants
 from fibrerun.kernels.thesis import (
@@ -240,7 +241,8 @@ class LaneArgs(NamedTuple):
     work: np.ndarray
     consts: StepConstants
     lane: np.ndarray
-    orient: np.ndarray
+    ends: np.ndarray
+    compass: np.ndarray
     counters: np.ndarray
     crossing_t: np.ndarray
     crossing_defl: np.ndarray
@@ -262,9 +264,10 @@ class LaneArgs(NamedTuple):
             return np.ascontiguousarray(array.reshape(*array.shape[:-1], -1, self.lanes)[..., lanes]).reshape(
                 *array.shape[:-1], -1)
         per_element = (self.state, self.coef, self.ks, self.kb, self.alpha, self.npi, self.work)
-        per_fibre = (self.lane, self.orient, self.counters, self.crossing_t, self.crossing_defl, self.extremes,
-                     self.failure, self.status)
-        return LaneArgs(*(pick(a) for a in per_element), self.consts, *(np.ascontiguousarray(a[lanes]) for a in per_fibre))
+        per_fibre = (self.counters, self.crossing_t, self.crossing_defl, self.extremes, self.failure, self.status)
+        return LaneArgs(*(pick(a) for a in per_element), self.consts, np.ascontiguousarray(self.lane[lanes]),
+                        np.ascontiguousarray(self.ends[..., lanes]), np.ascontiguousarray(self.compass[:, lanes]),
+                        *(np.ascontiguousarray(a[lanes]) for a in per_fibre))
 
 
 def _interleave(arrays: list[np.ndarray]) -> np.ndarray:
@@ -288,6 +291,10 @@ def _lane_args(resolveds: list[ResolvedScene]) -> LaneArgs:
         row[T_SETTLED], row[STOP_ANGLE], row[STOP_QUARTERS] = c.t_settled, c.stop_angle, float(c.stop_quarters)
         lane.append(row)
     slots = max(a.crossing_t.size for a in singles)
+    ends = np.zeros((2, 2, len(resolveds)))
+    ends[0] = np.array([a.orient[:2] for a in singles]).T
+    quarters = [int(a.counters[1]) for a in singles]
+    compass = np.array([[*boundary_direction(q + 1), *boundary_direction(q)] for q in quarters]).T
 
     def padded(array):
         return np.concatenate([array, np.full(slots - array.size, np.nan)])
@@ -296,7 +303,7 @@ def _lane_args(resolveds: list[ResolvedScene]) -> LaneArgs:
         _interleave([a.state for a in singles]), _interleave(coef), _interleave([a.ks for a in singles]),
         _interleave([a.kb for a in singles]), _interleave([a.alpha for a in singles]),
         _interleave([a.npi for a in singles]), np.zeros((N_WORK, (n + 1) * len(resolveds))), singles[0].consts,
-        np.stack(lane), np.stack([a.orient for a in singles]), np.stack([a.counters for a in singles]),
+        np.stack(lane), ends, np.ascontiguousarray(compass), np.stack([a.counters for a in singles]),
         np.stack([padded(a.crossing_t) for a in singles]), np.stack([padded(a.crossing_defl) for a in singles]),
         np.stack([a.extremes for a in singles]), np.stack([a.failure for a in singles]),
         np.zeros(len(resolveds), dtype=np.int64))

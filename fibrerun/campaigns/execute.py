@@ -173,9 +173,14 @@ def _open_client(workers: int | None, scheduler: str | None):
     return Client(cluster), cluster
 
 
-def run_campaign(
-    campaign: Campaign,
-    store: ResultStore,
+def run_campaign(campaign: Campaign, store: ResultStore, **options) -> CampaignRun:
+    """Run the campaign's jobs that have no ``ok`` row yet (all with ``force``); see
+    ``run_campaigns`` for the options."""
+    return run_campaigns([(campaign, store)], **options)[campaign.name]
+
+
+def run_campaigns(
+    campaigns: list[tuple[Campaign, ResultStore]],
     *,
     workers: int | None = None,
     scheduler: str | None = None,
@@ -183,26 +188,34 @@ def run_campaign(
     progress: bool = True,
     batch_cost: float = DEFAULT_BATCH_COST,
     say: Callable[[str], None] = lambda msg: tqdm.write(msg, file=sys.stderr),
-) -> CampaignRun:
-    """Run the campaign's jobs that have no ``ok`` row yet (all with ``force``)."""
+) -> dict[str, CampaignRun]:
+    """Run several campaigns' missing jobs on one cluster, longest first across all of them.
+
+    A job that two campaigns share (the same scene) runs once; its row goes to each
+    campaign's store. Returns each campaign's ``CampaignRun`` by name.
+    """
     from dask.distributed import as_completed
 
-    done = set() if force else store.ok_ids()
-    todo = [job for job in campaign.jobs if job.id not in done]
-    report = CampaignRun(skipped=len(campaign.jobs) - len(todo))
-    store.prepare(campaign.text)
-    if not todo:
-        return report
-    metadata = {"campaign": campaign.name, "campaign_hash": campaign.hash, "campaign_source": campaign.source,
-                "campaign_text": campaign.text}
-    by_id = {job.id: job for job in todo}
+    reports: dict[str, CampaignRun] = {}
+    owners: dict[str, list[tuple[Campaign, ResultStore, Job]]] = {}
+    for campaign, store in campaigns:
+        done = set() if force else store.ok_ids()
+        todo = [job for job in campaign.jobs if job.id not in done]
+        reports[campaign.name] = CampaignRun(skipped=len(campaign.jobs) - len(todo))
+        store.prepare(campaign.text)
+        for job in todo:
+            owners.setdefault(job.id, []).append((campaign, store, job))
+    if not owners:
+        return reports
+    todo = [entries[0][2] for entries in owners.values()]
     client, cluster = _open_client(workers, scheduler)
     groups = batches(todo, batch_cost, len(client.scheduler_info()["workers"]))
     representatives = kernel_representatives(groups)
     warm_kernels(representatives)  # compile here, once: workers only load the cache
 
+    names = ", ".join(c.name for c, _ in campaigns)
     bar = tqdm(total=len(todo), unit="job", disable=not progress, file=sys.stderr, dynamic_ncols=True,
-               desc=campaign.name, smoothing=0.1)
+               desc=names if len(names) < 40 else f"{len(campaigns)} campaigns", smoothing=0.1)
     failures = 0
     try:
         if cluster is not None:  # local workers share the client's cache: they only load, all at once
@@ -218,27 +231,32 @@ def run_campaign(
             pending.add(client.submit(run_batch, spec, pure=False, retries=1))
         for future in pending:
             for result in future.result():
-                row = result["row"]
-                job = by_id[row["job_id"]]
-                row.update(campaign=campaign.name, params=_params_text(job.params), **scene_row(job.resolved.scene))
-                store.write(row, metadata, result["trajectory"])
-                report.statuses[job.id] = row["status"]
-                if row["status"] != "ok":
-                    failures += 1
-                    say(f"{row['status']}: {job.trial}{' ' + row['params'] if row['params'] else ''} ({job.id}): {row['error']}")
+                for campaign, store, job in owners[result["row"]["job_id"]]:
+                    row = {**result["row"], "campaign": campaign.name, "params": _params_text(job.params),
+                           "trial": job.trial, **scene_row(job.resolved.scene)}
+                    metadata = {"campaign": campaign.name, "campaign_hash": campaign.hash,
+                                "campaign_source": campaign.source, "campaign_text": campaign.text}
+                    store.write(row, metadata, result["trajectory"])
+                    reports[campaign.name].statuses[job.id] = row["status"]
+                    if row["status"] != "ok":
+                        failures += 1
+                        where = f"{campaign.name} " if len(campaigns) > 1 else ""
+                        say(f"{row['status']}: {where}{job.trial}{' ' + row['params'] if row['params'] else ''} "
+                            f"({job.id}): {row['error']}")
                 bar.update(1)
                 bar.set_postfix(failed=failures)
             nxt = next(queue, None)
             if nxt is not None:
                 pending.add(client.submit(run_batch, nxt, pure=False, retries=1))
     except KeyboardInterrupt:
-        report.interrupted = True
+        for report in reports.values():
+            report.interrupted = True
     finally:
         bar.close()
         client.close()
         if cluster is not None:
             cluster.close()
-    return report
+    return reports
 
 
 def _params_text(params: dict) -> str | None:

@@ -64,6 +64,25 @@ class Campaign:
     def hash(self) -> str:
         return hashlib.sha256(self.text.encode()).hexdigest()[:16]
 
+    def with_integrator(self, scheme: str, dt: float | str | None = None) -> tuple[Campaign, list[str]]:
+        """The campaign with every job's integrator set to ``scheme`` (and ``dt``, if given),
+        named ``<name>.<scheme>``; returns it and the trials kept on their own integrator
+        because only the thesis scheme has their effects (the angular correction, the
+        listing's tridiagonal solver)."""
+        jobs, kept = [], []
+        for job in self.jobs:
+            scene = job.resolved.scene.model_dump(mode="json")
+            if scheme != "thesis" and ("angular_correction" in scene["effects"]
+                                       or scene["integrator"]["tridiagonal"] == "listing"):
+                jobs.append(job)
+                kept.append(job.trial)
+                continue
+            scene["integrator"] = {**scene["integrator"], "scheme": scheme, **({"dt": dt} if dt is not None else {})}
+            resolved = resolve_scene(validate_scene(Located(data=scene, source=f"{self.source} (--scheme {scheme})")))
+            jobs.append(Job(id=resolved.hash, trial=job.trial, params=job.params, resolved=resolved))
+        note = f"\n# run with --scheme {scheme}" + (f" --dt {dt}" if dt is not None else "") + "\n"
+        return Campaign(f"{self.name}.{scheme}", self.description, self.source, self.text + note, tuple(jobs)), kept
+
 
 def _sweep_values(located: Located, key: str, spec: Any) -> list:
     path = ("sweep", key)

@@ -15,10 +15,10 @@ from __future__ import annotations
 
 import math
 
-from fibrerun._jit import kernel
+from fibrerun._jit import inlined_kernel, kernel
 
 
-@kernel
+@inlined_kernel
 def tracked_bond_angle(dx, dy, previous, turns, pi):
     """The listing's alpha of one bond from its (dx, dy), kept continuous with the previous
     value: returns (alpha, half turns). Scalars only, so it inlines into the loop below."""
@@ -32,22 +32,18 @@ def tracked_bond_angle(dx, dy, previous, turns, pi):
     return a, turns
 
 
-@kernel
-def angular_correction(x, y, theta, w, alpha, npi, tg, kg, dt, pi, lanes=1):
-    """The listing's correction: subtract ``(t^g_i + t^g_i+1) dt`` from w, ``kg = k_b1 / C_rot``
-    per element (lane-minor layout, see ``fibrerun.kernels``).
+@inlined_kernel
+def angular_correction(xl, xr, yl, yr, tl, tr, alpha, npi, tg, kg, w, tgl, tgr, dt, pi):
+    """The listing's correction: per bond (aligned arrays ``xl`` .. ``kg``) the torque ``tg``
+    with gain ``kg = k_b1 / C_rot``; then per element ``w -= (t^g before + t^g after) dt``
+    (``tgl``, ``tgr``: views of the same padded torques, aligned with ``w``).
 
     Uses the positions and angles at the start of the step, as the listing.
     """
-    n = x.size
-    m = n - lanes
-    xl, xr, yl, yr, tl, tr = x[:m], x[lanes:], y[:m], y[lanes:], theta[:m], theta[lanes:]
-    ab, nb, tgb, kgb = alpha[lanes:lanes + m], npi[lanes:lanes + m], tg[lanes:lanes + m], kg[lanes:]
-    for j in range(m):
-        ab[j], nb[j] = tracked_bond_angle(xr[j] - xl[j], yr[j] - yl[j], ab[j], nb[j], pi)
-        tgb[j] = kgb[j] * (tr[j] + tl[j] - 2.0 * ab[j])
-    tgl, tgr = tg[:n], tg[lanes:]
-    for i in range(n):
+    for j in range(xl.size):
+        alpha[j], npi[j] = tracked_bond_angle(xr[j] - xl[j], yr[j] - yl[j], alpha[j], npi[j], pi)
+        tg[j] = kg[j] * (tr[j] + tl[j] - 2.0 * alpha[j])
+    for i in range(w.size):
         w[i] -= (tgl[i] + tgr[i]) * dt
 
 

@@ -8,48 +8,52 @@ Dimensionless, per element i (App. C):
 
 with ``F^s = -k_s (l - 2)`` and ``T^b = k_b (theta_j - theta_i)`` per bond, so a kink is a
 per-bond factor on k_b. The tangential no-slip force is added afterwards
-(``fibrerun.kernels.noslip``). Arrays may hold ``lanes`` fibres lane-minor (see
-``fibrerun.kernels``); per-element coefficients are arrays so that fibres may differ.
+(``fibrerun.kernels.noslip``).
+
+The kernels take *aligned* arrays (see ``fibrerun.kernels``): entry j of every argument
+belongs to the same bond or element, e.g. ``xl``/``xr`` the x of the elements before and
+after bond j. The loops are then plain and vectorise, for one fibre or many.
 """
 
 from __future__ import annotations
 
-from fibrerun._jit import kernel
+from fibrerun._jit import inlined_kernel, kernel
+from fibrerun.kernels.geometry import unit_normal
 
 
-@kernel
-def spring_forces(length, ks, fs, lanes=1):
-    """Bond spring force magnitudes ``F^s = -k_s (l - 2)`` (Eq. 2.9), padded arrays."""
-    m = length.size - 2 * lanes
-    lb, kb_, fb = length[lanes:lanes + m], ks[lanes:lanes + m], fs[lanes:lanes + m]
-    for j in range(m):
-        fb[j] = -kb_[j] * (lb[j] - 2.0)
+@inlined_kernel
+def bond_forces(xl, xr, yl, yr, tl, tr, ks, kb, nx, ny, fx, fy, tb, stretching, bending):
+    """Per bond: unit normal n (Eq. 2.10), spring force vector ``F^s n`` with
+    ``F^s = -k_s (l - 2)`` (2.9), bending torque ``k_b (theta_r - theta_l)`` (2.12).
+    ``fx``, ``fy``, ``tb`` are left alone when their effect is off."""
+    for j in range(xl.size):
+        nx[j], ny[j], r = unit_normal(xr[j] - xl[j], yr[j] - yl[j])
+        if stretching:
+            f = -ks[j] * (r - 2.0)
+            fx[j] = nx[j] * f
+            fy[j] = ny[j] * f
+        if bending:
+            tb[j] = kb[j] * (tr[j] - tl[j])
 
 
-@kernel
-def bending_torques(theta, kb, tb, lanes=1):
-    """Bond bending torques ``k_b (theta_k - theta_k-1)`` (Eq. 2.12), padded arrays."""
-    m = theta.size - lanes
-    tl, tr, kbb, tbb = theta[:m], theta[lanes:], kb[lanes:lanes + m], tb[lanes:lanes + m]
-    for j in range(m):
-        tbb[j] = kbb[j] * (tr[j] - tl[j])
+@inlined_kernel
+def explicit_velocity_update(y, u, v, w, u0, v0, w0, fxl, fxr, fyl, fyr, tbl, tbr, drag_t, drag_r, dt_ctr, dt_crot,
+                             drag):
+    """Keep u, v, w in u0, v0, w0, then advance them by one explicit Euler step of the
+    accelerations above (Eq. 2.39).
 
-
-@kernel
-def explicit_velocity_update(y, u, v, w, nx, ny, fs, tb, drag_t, drag_r, dt_ctr, dt_crot, drag, lanes=1):
-    """Advance u, v, w by one explicit Euler step of the accelerations above (Eq. 2.39).
-
-    ``drag_t = 6 pi``, ``drag_r = 8 pi``; ``dt_ctr = dt / C_tr`` and ``dt_crot = dt / C_rot``
-    per element. ``fs`` and ``tb`` are zero where stretching or bending is off; ``drag``
-    switches the fluid's force and torque. Uses the positions at the start of the step.
+    Per element: the spring force vectors and bending torques of the bonds before (``*l``)
+    and after (``*r``; zero beyond the ends), ``drag_t = 6 pi``, ``drag_r = 8 pi``,
+    ``dt_ctr = dt / C_tr``, ``dt_crot = dt / C_rot``. ``drag`` switches the fluid's force
+    and torque. Uses the positions at the start of the step.
     """
-    n = y.size
-    nxl, nxr, nyl, nyr = nx[:n], nx[lanes:], ny[:n], ny[lanes:]
-    fl, fr, tl, tr = fs[:n], fs[lanes:], tb[:n], tb[lanes:]
-    for i in range(n):
-        ax = -(nxr[i] * fr[i] - nxl[i] * fl[i])
-        ay = -(nyr[i] * fr[i] - nyl[i] * fl[i])
-        aw = tr[i] - tl[i]
+    for i in range(y.size):
+        u0[i] = u[i]
+        v0[i] = v[i]
+        w0[i] = w[i]
+        ax = -(fxr[i] - fxl[i])
+        ay = -(fyr[i] - fyl[i])
+        aw = tbr[i] - tbl[i]
         if drag:
             ax -= drag_t * (u[i] - y[i])
             ay -= drag_t * v[i]

@@ -8,28 +8,22 @@ from __future__ import annotations
 
 import math
 
-from fibrerun._jit import kernel
+from fibrerun._jit import inlined_kernel, kernel
+
+
+@inlined_kernel
+def unit_normal(dx, dy):
+    """The unit vector along a bond (dx, dy) and its length (Eq. 2.10): (nx, ny, l)."""
+    r = math.sqrt(dx * dx + dy * dy)
+    inv = 1.0 / r
+    return dx * inv, dy * inv, r
 
 
 @kernel
-def bond_frames(x, y, nx, ny, length, lanes=1):
-    """Unit normals n_ij (Eq. 2.10) and lengths of the N-1 bonds, into padded arrays.
-
-    With ``lanes`` fibres stored lane-minor (element e of fibre b at ``e * lanes + b``),
-    bond k of fibre b is at ``k * lanes + b``. Every loop runs over plain offsets into
-    shifted views, so it vectorises across bonds and fibres alike.
-    """
-    m = x.size - lanes
-    xl, xr, yl, yr = x[:m], x[lanes:], y[:m], y[lanes:]
-    nxb, nyb, lb = nx[lanes:lanes + m], ny[lanes:lanes + m], length[lanes:lanes + m]
-    for j in range(m):
-        dx = xr[j] - xl[j]
-        dy = yr[j] - yl[j]
-        r = math.sqrt(dx * dx + dy * dy)
-        inv = 1.0 / r
-        nxb[j] = dx * inv
-        nyb[j] = dy * inv
-        lb[j] = r
+def bond_frames(x, y, nx, ny, length):
+    """Unit normals n_ij (Eq. 2.10) and lengths of the N-1 bonds of one fibre, into padded arrays."""
+    for k in range(1, x.size):
+        nx[k], ny[k], length[k] = unit_normal(x[k] - x[k - 1], y[k] - y[k - 1])
 
 
 @kernel

@@ -10,40 +10,35 @@ An unknown impulse f_k acts at contact k, equal and opposite on its two elements
     v_i -= (nx_i+1 f_i+1 - nx_i f_i) / C_tr
     w_i -= (f_i+1 + f_i) / C_rot
 
-Substituting gives the (N-1) tridiagonal system of App. D, solved every step. Arrays may
-hold ``lanes`` fibres lane-minor (see ``fibrerun.kernels``).
+Substituting gives the (N-1) tridiagonal system of App. D, solved every step. The kernels
+take aligned arrays (see ``fibrerun.kernels``).
 """
 
 from __future__ import annotations
 
-from fibrerun._jit import kernel
+from fibrerun._jit import inlined_kernel, kernel
 
 
-@kernel
-def noslip_system(u, v, w, nx, ny, inv_ctr, inv_crot, sub, diag, sup, rhs, lanes=1):
-    """Assemble the App. D system for bonds 1..N-1 into arrays of length (N-1) lanes.
+@inlined_kernel
+def noslip_system(ul, ur, vl, vr, wl, wr, nxp, nxb, nyp, nyb, inv_ctr, inv_crot, sub, diag, rhs):
+    """Assemble the App. D system, one row per bond (aligned arrays): the elements before
+    and after the bond (``*l``, ``*r``), the bond's normal (``*b``) and the previous bond's
+    (``*p``; zero before the first), ``inv_ctr = 1/C_tr``, ``inv_crot = 1/C_rot``.
 
-    Unknown k-1 of fibre b is at ``(k-1) * lanes + b``; ``inv_ctr = 1/C_tr`` and
-    ``inv_crot = 1/C_rot`` per element.
+    The matrix is symmetric, ``sup[j] = sub[j+1]`` to the last bit (the same products), so
+    only ``sub`` is written: the solver reads ``sup`` as ``sub`` shifted by one row.
     """
-    m = u.size - lanes
-    ul, ur, vl, vr, wl, wr = u[:m], u[lanes:], v[:m], v[lanes:], w[:m], w[lanes:]
-    nxb, nyb = nx[lanes:lanes + m], ny[lanes:lanes + m]
-    nxp, nyp, nxn, nyn = nx[:m], ny[:m], nx[2 * lanes:2 * lanes + m], ny[2 * lanes:2 * lanes + m]
-    ic, ir = inv_ctr[lanes:], inv_crot[lanes:]
-    for j in range(m):
+    for j in range(ul.size):
         rhs[j] = -((ur[j] - ul[j]) * nyb[j] - nxb[j] * (vr[j] - vl[j]) + (wr[j] + wl[j]))
-        diag[j] = -2.0 * (nxb[j] * nxb[j] + nyb[j] * nyb[j]) * ic[j] - 2.0 * ir[j]
-        sub[j] = (nyp[j] * nyb[j] + nxb[j] * nxp[j]) * ic[j] - ir[j]
-        sup[j] = (nyn[j] * nyb[j] + nxb[j] * nxn[j]) * ic[j] - ir[j]
+        diag[j] = -2.0 * (nxb[j] * nxb[j] + nyb[j] * nyb[j]) * inv_ctr[j] - 2.0 * inv_crot[j]
+        sub[j] = (nyp[j] * nyb[j] + nxb[j] * nxp[j]) * inv_ctr[j] - inv_crot[j]
 
 
-@kernel
-def apply_tangential_impulse(u, v, w, nx, ny, ft, inv_ctr, inv_crot, lanes=1):
-    """Add the velocities due to the contact impulses ``ft`` (padded, ends zero)."""
-    n = u.size
-    nxl, nxr, nyl, nyr, fl, fr = nx[:n], nx[lanes:], ny[:n], ny[lanes:], ft[:n], ft[lanes:]
-    for i in range(n):
+@inlined_kernel
+def apply_tangential_impulse(u, v, w, nxl, nxr, nyl, nyr, fl, fr, inv_ctr, inv_crot):
+    """Add the velocities due to the contact impulses of the bonds before (``fl``) and
+    after (``fr``) each element (aligned arrays; zero beyond the ends)."""
+    for i in range(u.size):
         u[i] += (nyr[i] * fr[i] - nyl[i] * fl[i]) * inv_ctr[i]
         v[i] -= (nxr[i] * fr[i] - nxl[i] * fl[i]) * inv_ctr[i]
         w[i] -= (fr[i] + fl[i]) * inv_crot[i]

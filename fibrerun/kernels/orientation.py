@@ -11,10 +11,10 @@ from __future__ import annotations
 
 import math
 
-from fibrerun._jit import kernel
+from fibrerun._jit import inlined_kernel, kernel
 
 
-@kernel
+@inlined_kernel
 def boundary_direction(k):
     """Unit vector at phi = 90 k degrees (clockwise from +y), for any integer k."""
     r = k % 4
@@ -27,7 +27,7 @@ def boundary_direction(k):
     return -1.0, 0.0
 
 
-@kernel
+@inlined_kernel
 def unwrapped_orientation(ex, ey, quarters):
     """phi in degrees of the vector (ex, ey), given that it has made ``quarters`` turns."""
     bx, by = boundary_direction(quarters)
@@ -35,7 +35,7 @@ def unwrapped_orientation(ex, ey, quarters):
     return 90.0 * quarters + math.degrees(past)
 
 
-@kernel
+@inlined_kernel
 def track_quarters(ex, ey, t, dt, orient, counters, crossing_t):
     """Update the quarter count for the new end-to-end vector (ex, ey) at time t.
 

@@ -11,46 +11,109 @@ from __future__ import annotations
 
 import numpy as np
 
-from fibrerun._jit import kernel
+from fibrerun._jit import inlined_kernel, kernel
 
 
-@kernel
+@inlined_kernel
+def _eliminate(s, d, r, inv_from, p_from, r_from):
+    """One elimination row across the lanes: ``q = s / d_from``, ``d <- 1 / (d - q p_from)``,
+    ``r -= q r_from``, with ``inv_from = 1 / d_from`` (pivots are kept as reciprocals)."""
+    for b in range(d.size):
+        q = s[b] * inv_from[b]
+        d[b] = 1.0 / (d[b] - q * p_from[b])
+        r[b] -= q * r_from[b]
+
+
+@inlined_kernel
+def _substitute(r, c, r_from, inv):
+    """One back-substitution row across the lanes: ``r = (r - c r_from) / d``, ``inv = 1 / d``."""
+    for b in range(r.size):
+        r[b] = (r[b] - c[b] * r_from[b]) * inv[b]
+
+
+@inlined_kernel
 def solve_exact(sub, diag, sup, rhs, lanes=1):
-    """Thomas algorithm (LU without pivoting); overwrites ``diag`` and ``rhs``.
+    """Twisted (two-sided) Gaussian elimination; overwrites ``diag`` and ``rhs``.
 
-    Stable here: the no-slip matrix is strictly diagonally dominant
-    (|diag| = 2/C_tr + 2/C_rot > |sub| + |sup|).
+    Rows above the middle row p are eliminated downwards and rows below it upwards, in one
+    loop, then p is solved and the solution substituted outwards both ways: two independent
+    recurrences of half the length, where the Thomas algorithm has one, every row waiting
+    on the one before. Pivots are kept as reciprocals, so a row costs one division and the
+    substitution none. No pivoting: the no-slip matrix is strictly diagonally dominant
+    (|diag| = 2/C_tr + 2/C_rot > |sub| + |sup|). ``diag`` is left holding reciprocal pivots.
     """
-    n = rhs.size // lanes
+    m = rhs.size // lanes
+    p = (m - 1) // 2
     if lanes == 1:  # the same operations without the per-row views, which cost 4 ns a row
-        for i in range(1, n):
-            r = sub[i] / diag[i - 1]
-            diag[i] -= r * sup[i - 1]
-            rhs[i] -= r * rhs[i - 1]
-        rhs[n - 1] /= diag[n - 1]
-        for i in range(n - 2, -1, -1):
-            rhs[i] = (rhs[i] - sup[i] * rhs[i + 1]) / diag[i]
+        if p > 0:
+            diag[0] = 1.0 / diag[0]
+        if m - 1 > p:
+            diag[m - 1] = 1.0 / diag[m - 1]
+        for k in range(1, m - 1 - p):
+            i = k
+            if i < p:
+                q = sub[i] * diag[i - 1]
+                diag[i] = 1.0 / (diag[i] - q * sup[i - 1])
+                rhs[i] -= q * rhs[i - 1]
+            j = m - 1 - k
+            q = sup[j] * diag[j + 1]
+            diag[j] = 1.0 / (diag[j] - q * sub[j + 1])
+            rhs[j] -= q * rhs[j + 1]
+        d = diag[p]
+        r = rhs[p]
+        if p >= 1:
+            q = sub[p] * diag[p - 1]
+            d -= q * sup[p - 1]
+            r -= q * rhs[p - 1]
+        if p + 1 < m:
+            q = sup[p] * diag[p + 1]
+            d -= q * sub[p + 1]
+            r -= q * rhs[p + 1]
+        rhs[p] = r / d
+        for k in range(1, m - p):
+            i = p - k
+            if i >= 0:
+                rhs[i] = (rhs[i] - sup[i] * rhs[i + 1]) * diag[i]
+            j = p + k
+            rhs[j] = (rhs[j] - sub[j] * rhs[j - 1]) * diag[j]
         return
-    for i in range(1, n):
-        o = i * lanes
-        s, d, dp, pp = sub[o:o + lanes], diag[o:o + lanes], diag[o - lanes:o], sup[o - lanes:o]
-        r_, rp = rhs[o:o + lanes], rhs[o - lanes:o]
-        for b in range(lanes):
-            r = s[b] / dp[b]
-            d[b] -= r * pp[b]
-            r_[b] -= r * rp[b]
-    o = (n - 1) * lanes
-    d, r_ = diag[o:o + lanes], rhs[o:o + lanes]
+
+    def row(a, i):
+        return a[i * lanes:(i + 1) * lanes]
+
+    for i in (0, m - 1):
+        if (i < p) or (i > p):
+            d = row(diag, i)
+            for b in range(lanes):
+                d[b] = 1.0 / d[b]
+    for k in range(1, m - 1 - p):
+        i = k
+        if i < p:
+            _eliminate(row(sub, i), row(diag, i), row(rhs, i), row(diag, i - 1), row(sup, i - 1), row(rhs, i - 1))
+        j = m - 1 - k
+        _eliminate(row(sup, j), row(diag, j), row(rhs, j), row(diag, j + 1), row(sub, j + 1), row(rhs, j + 1))
+    d, r = row(diag, p), row(rhs, p)
     for b in range(lanes):
-        r_[b] /= d[b]
-    for i in range(n - 2, -1, -1):
-        o = i * lanes
-        d, p, r_, rn = diag[o:o + lanes], sup[o:o + lanes], rhs[o:o + lanes], rhs[o + lanes:o + 2 * lanes]
-        for b in range(lanes):
-            r_[b] = (r_[b] - p[b] * rn[b]) / d[b]
+        dp = d[b]
+        rp = r[b]
+        if p >= 1:
+            q = sub[p * lanes + b] * diag[(p - 1) * lanes + b]
+            dp -= q * sup[(p - 1) * lanes + b]
+            rp -= q * rhs[(p - 1) * lanes + b]
+        if p + 1 < m:
+            q = sup[p * lanes + b] * diag[(p + 1) * lanes + b]
+            dp -= q * sub[(p + 1) * lanes + b]
+            rp -= q * rhs[(p + 1) * lanes + b]
+        r[b] = rp / dp
+    for k in range(1, m - p):
+        i = p - k
+        if i >= 0:
+            _substitute(row(rhs, i), row(sup, i), row(rhs, i + 1), row(diag, i))
+        j = p + k
+        _substitute(row(rhs, j), row(sub, j), row(rhs, j - 1), row(diag, j))
 
 
-@kernel
+@inlined_kernel
 def solve_listing(sub, diag, sup, rhs, lanes=1):
     """The ``tridiagonal`` subroutine exactly as printed in Appendix F.
 

@@ -20,7 +20,7 @@ import numpy as np
 import pandas as pd
 
 from fibrerun import __version__
-from fibrerun.campaigns import Campaign, ResultStore, load_campaign, run_campaign
+from fibrerun.campaigns import Campaign, ResultStore, load_campaign, run_campaigns
 from fibrerun.io import write_text_atomic
 from fibrerun.observables import Jeffery, Orientation, chain_axis_ratio
 from fibrerun.provenance import git_commit
@@ -79,11 +79,10 @@ def load_results(campaign_dir: Path, results_root: Path, names=CAMPAIGNS, *, com
 
 
 def compute(campaign_dir: Path, results_root: Path, *, workers=None, scheduler=None, progress=True, names=CAMPAIGNS):
-    """Run every job of the thesis campaigns that has no ok row yet."""
-    for name in names:
-        campaign = load_campaign(campaign_dir / f"{name}.yaml")
-        run_campaign(campaign, ResultStore(results_root / campaign.name), workers=workers, scheduler=scheduler,
-                     progress=progress)
+    """Run every job of the thesis campaigns that has no ok row yet, all on one cluster."""
+    campaigns = [load_campaign(campaign_dir / f"{name}.yaml") for name in names]
+    run_campaigns([(c, ResultStore(results_root / c.name)) for c in campaigns], workers=workers, scheduler=scheduler,
+                  progress=progress)
 
 
 # ----------------------------------------------------------------------------- comparisons

@@ -290,3 +290,31 @@ def test_series3_campaign_is_the_thesis_series():
     assert [by_trial[t].groups.k_el for t in sorted(by_trial)] == pytest.approx([2e6, 1e6, 5e5, 1e5, 1e4])
     assert [by_trial[t].dt for t in sorted(by_trial)] == pytest.approx([2e-6, 5e-6, 1e-5, 5e-5, 2e-4])
     assert all(r.groups.Re_p == pytest.approx(0.15) for r in by_trial.values())
+
+
+def test_several_campaigns_share_one_cluster_and_shared_jobs_run_once(tmp_path, capsys):
+    first = write_campaign(tmp_path, {**SMALL, "name": "first", "sweep": {"fibre.Re_p": [0.01, 0.1]}}, "first.yaml")
+    second = write_campaign(tmp_path, {**SMALL, "name": "second", "trials": {"stiff": {}}}, "second.yaml")
+    root = tmp_path / "results"
+    assert main(["campaign", str(first), str(second), "--results", str(root), "--workers", "2", "--no-progress"]) == 0
+    a, b = table(root / "first"), table(root / "second")
+    assert len(a) == 4 and len(b) == 3 and set(a["campaign"]) == {"first"} and set(b["campaign"]) == {"second"}
+    shared = a.merge(b, on="job_id", suffixes=("_a", "_b"))
+    assert len(shared) == 2  # stiff at Re_p 0.01 and 0.1
+    assert (shared["started_at_a"] == shared["started_at_b"]).all()  # one run, two rows
+    assert "wall time:" in capsys.readouterr().out
+
+
+def test_scheme_override_runs_a_campaign_on_another_integrator(tmp_path, capsys):
+    path = write_campaign(tmp_path, {**SMALL, "trials": {"stiff": {}, "corrected": {
+        "effects": ["drag", "inertia", "stretching", "bending", "no_slip", "angular_correction"]}}})
+    root = tmp_path / "results"
+    assert main(["campaign", str(path), "--results", str(root), "--scheme", "li-bdf2", "--dt", "0.01",
+                 "--workers", "1", "--no-progress"]) == 0
+    assert "corrected kept on the thesis scheme" in capsys.readouterr().err
+    df = table(root / "small.li-bdf2").set_index(["trial", "fibre.Re_p"])
+    assert set(df.loc["stiff", "scheme"]) == {"li-bdf2"} and set(df.loc["stiff", "dt"]) == {0.01}
+    assert set(df.loc["corrected", "scheme"]) == {"thesis"}
+    thesis = run_scene(load_scene({**BASE, "fibre": {**BASE["fibre"], "Re_p": 0.1}})).summary["t180"]
+    assert df.loc[("stiff", 0.1), "t180"] == pytest.approx(thesis, rel=1e-3)
+    assert main(["campaign", str(path), "--dt", "0.01"]) == 2

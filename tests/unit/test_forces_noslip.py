@@ -5,7 +5,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from fibrerun.kernels.forces import bending_torques, explicit_velocity_update, spring_forces
+from fibrerun.kernels.forces import bond_forces, explicit_velocity_update
 from fibrerun.kernels.geometry import bond_frames
 from fibrerun.kernels.noslip import apply_tangential_impulse, noslip_residual, noslip_system
 from fibrerun.kernels.tridiagonal import solve_exact
@@ -34,25 +34,40 @@ def padded(values):
     return np.concatenate([[0.0], values, [0.0]])
 
 
+def pair(a):
+    """An element array's values before and after each bond (aligned, N-1 each)."""
+    return a[:-1], a[1:]
+
+
+def sides(padded_bonds):
+    """A padded bond array's bonds before and after each element (aligned, N each)."""
+    return padded_bonds[:-1], padded_bonds[1:]
+
+
 @settings(max_examples=40, deadline=None)
 @given(n=st.integers(2, 40), seed=st.integers(0, 2**32 - 1))
 def test_bond_frames_forces_torques_match_numpy(n, seed):
     rng = np.random.default_rng(seed)
     x, y, theta, *_ = random_chain(rng, n)
-    ks, kb = padded(rng.uniform(1, 10, n - 1)), padded(rng.uniform(1, 10, n - 1))
+    ks, kb = rng.uniform(1, 10, (2, n - 1))
     nx, ny, length = frames(x, y)
     d = np.stack([np.diff(x), np.diff(y)])
     ell = np.hypot(*d)
     np.testing.assert_allclose(length[1:n], ell, rtol=1e-14)
     np.testing.assert_allclose(nx[1:n], d[0] / ell, rtol=1e-13, atol=1e-15)
     np.testing.assert_allclose(ny[1:n], d[1] / ell, rtol=1e-13, atol=1e-15)
-    fs, tb = np.zeros(n + 1), np.zeros(n + 1)
-    spring_forces(length, ks, fs)
-    bending_torques(theta, kb, tb)
+    bx, by, fx, fy, tb = (np.zeros(n - 1) for _ in range(5))
+    bond_forces(*pair(x), *pair(y), *pair(theta), ks, kb, bx, by, fx, fy, tb, True, True)
+    np.testing.assert_array_equal(bx, nx[1:n])
+    np.testing.assert_array_equal(by, ny[1:n])
     # l - 2 cancels near rest length: compare to k_s times a few ulps of l
-    np.testing.assert_allclose(fs[1:n], -ks[1:n] * (ell - 2.0), rtol=1e-12, atol=1e-14 * ks.max())
-    np.testing.assert_allclose(tb[1:n], kb[1:n] * np.diff(theta), rtol=1e-13)
-    assert fs[0] == fs[n] == tb[0] == tb[n] == 0.0
+    fs = -ks * (ell - 2.0)
+    np.testing.assert_allclose(fx, bx * fs, rtol=1e-12, atol=1e-14 * ks.max())
+    np.testing.assert_allclose(fy, by * fs, rtol=1e-12, atol=1e-14 * ks.max())
+    np.testing.assert_allclose(tb, kb * np.diff(theta), rtol=1e-13)
+    untouched = np.full(n - 1, 7.0)
+    bond_forces(*pair(x), *pair(y), *pair(theta), ks, kb, bx, by, untouched, untouched, untouched, False, False)
+    assert (untouched == 7.0).all()  # an effect that is off writes nothing
 
 
 @settings(max_examples=40, deadline=None)
@@ -60,29 +75,60 @@ def test_bond_frames_forces_torques_match_numpy(n, seed):
 def test_explicit_update_matches_numpy_and_springs_sum_to_zero(n, seed, drag):
     rng = np.random.default_rng(seed)
     x, y, theta, u, v, w = random_chain(rng, n)
-    nx, ny, length = frames(x, y)
-    fs, tb = padded(rng.normal(size=n - 1)), padded(rng.normal(size=n - 1))
+    fx, fy, tb = (padded(rng.normal(size=n - 1)) for _ in range(3))
     dt = 1e-3
     uu, vv, ww = u.copy(), v.copy(), w.copy()
-    explicit_velocity_update(y, uu, vv, ww, nx, ny, fs, tb, 6 * np.pi, 8 * np.pi, np.full(n, dt / C_TR), np.full(n, dt / C_ROT), drag)
-    spring_x = -(nx[1:] * fs[1:] - nx[:-1] * fs[:-1])
-    spring_y = -(ny[1:] * fs[1:] - ny[:-1] * fs[:-1])
+    u0, v0, w0 = (np.zeros(n) for _ in range(3))
+    explicit_velocity_update(y, uu, vv, ww, u0, v0, w0, *sides(fx), *sides(fy), *sides(tb), 6 * np.pi, 8 * np.pi,
+                             np.full(n, dt / C_TR), np.full(n, dt / C_ROT), drag)
+    spring_x = -np.diff(fx)
+    spring_y = -np.diff(fy)
     hydro = drag * np.stack([-6 * np.pi * (u - y), -6 * np.pi * v, -8 * np.pi * (w + 0.5)])
     np.testing.assert_allclose(uu, u + dt / C_TR * (hydro[0] + spring_x), rtol=1e-12, atol=1e-14)
     np.testing.assert_allclose(vv, v + dt / C_TR * (hydro[1] + spring_y), rtol=1e-12, atol=1e-14)
     np.testing.assert_allclose(ww, w + dt / C_ROT * (hydro[2] + np.diff(tb)), rtol=1e-12, atol=1e-14)
-    assert abs(spring_x.sum()) < 1e-12 * (1 + np.abs(fs).sum())
-    assert abs(spring_y.sum()) < 1e-12 * (1 + np.abs(fs).sum())
+    for before, kept in ((u, u0), (v, v0), (w, w0)):
+        np.testing.assert_array_equal(before, kept)
+    assert abs(spring_x.sum()) < 1e-12 * (1 + np.abs(fx).sum())
+    assert abs(spring_y.sum()) < 1e-12 * (1 + np.abs(fy).sum())
+
+
+def assemble(u, v, w, nx, ny):
+    """The App. D system of one fibre from the kernel: sub, diag, sup (= sub shifted), rhs."""
+    n = u.size
+    sub, diag, rhs = np.zeros(n), np.zeros(n - 1), np.zeros(n - 1)
+    noslip_system(*pair(u), *pair(v), *pair(w), nx[:n - 1], nx[1:n], ny[:n - 1], ny[1:n], np.full(n - 1, 1 / C_TR),
+                  np.full(n - 1, 1 / C_ROT), sub[:n - 1], diag, rhs)
+    return sub[:n - 1], diag, sub[1:], rhs
 
 
 def solve_noslip(x, y, u, v, w):
     n = x.size
     nx, ny, _ = frames(x, y)
     ft = np.zeros(n + 1)
-    sub, diag, sup = (np.zeros(n - 1) for _ in range(3))
-    noslip_system(u, v, w, nx, ny, np.full(n, 1 / C_TR), np.full(n, 1 / C_ROT), sub, diag, sup, ft[1:n])
+    sub, diag, sup, ft[1:n] = assemble(u, v, w, nx, ny)
     solve_exact(sub, diag, sup, ft[1:n])
     return nx, ny, ft
+
+
+def impulse(u, v, w, nx, ny, ft, fn=apply_tangential_impulse):
+    fn(u, v, w, *sides(nx), *sides(ny), *sides(ft), np.full(u.size, 1 / C_TR), np.full(u.size, 1 / C_ROT))
+
+
+@settings(max_examples=40, deadline=None)
+@given(n=st.integers(2, 40), seed=st.integers(0, 2**32 - 1))
+def test_noslip_matrix_is_app_d_and_symmetric_to_the_last_bit(n, seed):
+    rng = np.random.default_rng(seed)
+    x, y, _, u, v, w = random_chain(rng, n)
+    nx, ny, _ = frames(x, y)
+    sub, diag, sup, rhs = assemble(u, v, w, nx, ny)
+    k = np.arange(1, n)
+    # App. D written out per row, the super-diagonal from its own row's bonds k and k+1
+    np.testing.assert_array_equal(sup[:-1], (ny[k + 1] * ny[k] + nx[k] * nx[k + 1])[:-1] * (1 / C_TR) - 1 / C_ROT)
+    np.testing.assert_array_equal(sub[1:], (ny[k - 1] * ny[k] + nx[k] * nx[k - 1])[1:] * (1 / C_TR) - 1 / C_ROT)
+    np.testing.assert_allclose(diag, -2 * (nx[k] ** 2 + ny[k] ** 2) / C_TR - 2 / C_ROT, rtol=1e-14)
+    np.testing.assert_allclose(rhs, -((u[k] - u[k - 1]) * ny[k] - nx[k] * (v[k] - v[k - 1]) + (w[k] + w[k - 1])),
+                               rtol=1e-12, atol=1e-13)
 
 
 @settings(max_examples=60, deadline=None)
@@ -92,7 +138,7 @@ def test_impulse_enforces_no_slip_and_conserves_momentum(n, seed):
     x, y, _, u, v, w = random_chain(rng, n)
     u0, v0 = u.copy(), v.copy()
     nx, ny, ft = solve_noslip(x, y, u, v, w)
-    apply_tangential_impulse(u, v, w, nx, ny, ft, np.full(u.size, 1 / C_TR), np.full(u.size, 1 / C_ROT))
+    impulse(u, v, w, nx, ny, ft)
     residual = np.zeros(n - 1)
     noslip_residual(u, v, w, nx, ny, residual)
     assert np.max(np.abs(residual)) < 1e-10
@@ -112,7 +158,7 @@ def test_impulse_conserves_angular_momentum_at_rest_length():
     u, v, w = rng.normal(size=(3, n))
     before = C_TR * np.sum(x * v - y * u) + C_ROT * np.sum(w)
     nx, ny, ft = solve_noslip(x, y, u, v, w)
-    apply_tangential_impulse(u, v, w, nx, ny, ft, np.full(u.size, 1 / C_TR), np.full(u.size, 1 / C_ROT))
+    impulse(u, v, w, nx, ny, ft)
     after = C_TR * np.sum(x * v - y * u) + C_ROT * np.sum(w)
     assert after == pytest.approx(before, abs=1e-10)
 
@@ -124,13 +170,15 @@ def test_kernels_agree_with_py_func():
     pairs = []
     for fn in (apply_tangential_impulse, apply_tangential_impulse.py_func):
         uu, vv, ww = u.copy(), v.copy(), w.copy()
-        fn(uu, vv, ww, nx, ny, ft, np.full(7, 1 / C_TR), np.full(7, 1 / C_ROT))
+        impulse(uu, vv, ww, nx, ny, ft, fn)
         pairs.append((uu, vv, ww))
     for a, b in zip(*pairs):
         np.testing.assert_array_equal(a, b)
     out = []
     for fn in (explicit_velocity_update, explicit_velocity_update.py_func):
         uu, vv, ww = u.copy(), v.copy(), w.copy()
-        fn(y, uu, vv, ww, nx, ny, padded(np.ones(6)), padded(np.ones(6)), 18.8, 25.1, np.full(7, 1e-3), np.full(7, 2e-3), True)
+        ones = padded(np.ones(6))
+        fn(y, uu, vv, ww, *(np.zeros(7) for _ in range(3)), *sides(ones), *sides(ones), *sides(ones), 18.8, 25.1,
+           np.full(7, 1e-3), np.full(7, 2e-3), True)
         out.append(np.concatenate([uu, vv, ww]))
     np.testing.assert_array_equal(*out)
