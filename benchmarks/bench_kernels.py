@@ -55,7 +55,7 @@ def ours_batched(n, k_el, dt, corr, steps, lanes):
     from fibrerun import load_scene
     from fibrerun.simulation import run_scenes
 
-    out = run_scenes([load_scene(scene(n, k_el * (1 + 0.01 * b), dt, corr, steps * dt)) for b in range(lanes)])
+    out = run_scenes([load_scene(scene(n, k_el * (1 - 0.01 * b), dt, corr, steps * dt)) for b in range(lanes)])
     assert all(r.summary["lanes"] == lanes for r in out)
     return 1e9 * sum(r.summary["wall_s"] for r in out) / sum(r.summary["element_steps"] for r in out)
 

@@ -4,9 +4,10 @@
   (a LocalCluster's all at once, since they share the client's cache; an external cluster's
   one at a time, since they may compile into a shared folder), so no two compile at once.
 - Jobs that the thesis scheme can advance together (same N, dt, effects: ``lane_key``) go
-  to one task as one batched kernel, up to ``MAX_LANES`` fibres, split so that every worker
-  gets a share; tasks go longest first (estimated element-steps); other jobs shorter than
-  ``batch_cost`` are grouped so that each task outlasts the scheduler's overhead.
+  to one task as one batched kernel, up to ``MAX_LANES`` fibres; other jobs shorter than
+  ``batch_cost`` are grouped so that each task outlasts the scheduler's overhead; groups are
+  split while there are fewer tasks than workers; tasks go longest first (estimated
+  element-steps).
 - Tasks go out through a bounded window; each job's row is written as it arrives,
   atomically, by the client alone, so a crash or Ctrl-C loses at most the jobs in flight.
 - A job that diverges is a result (``diverged``); one that raises is ``failed``; neither
@@ -98,7 +99,8 @@ def warm_kernels(scenes: list[tuple[dict, bool]]) -> float:
 
 def batches(jobs: list[Job], batch_cost: float, workers: int = 1) -> list[list[Job]]:
     """Tasks, longest first: fibres of one lane key together (``lane_groups``), the other
-    jobs alone, or packed into groups of about ``batch_cost`` when cheaper than that."""
+    jobs alone, or packed into groups of about ``batch_cost`` when cheaper than that; then
+    groups are split while there are fewer tasks than workers (``spread``)."""
     from fibrerun.simulation import lane_key
 
     by_key: dict[tuple, list[Job]] = {}
@@ -110,7 +112,7 @@ def batches(jobs: list[Job], batch_cost: float, workers: int = 1) -> list[list[J
         if len(members) == 1:
             singles.extend(members)
         else:
-            groups.extend(lane_groups(members, workers))
+            groups.extend(lane_groups(members))
     current: list[Job] = []
     for job in sorted(singles, key=lambda j: j.cost, reverse=True):
         if job.cost >= batch_cost:
@@ -122,17 +124,34 @@ def batches(jobs: list[Job], batch_cost: float, workers: int = 1) -> list[list[J
             current = []
     if current:
         groups.append(current)
-    return sorted(groups, key=lambda g: sum(j.cost for j in g), reverse=True)
+    return sorted(spread(groups, workers), key=lambda g: sum(j.cost for j in g), reverse=True)
 
 
-def lane_groups(jobs: list[Job], workers: int) -> list[list[Job]]:
-    """Split jobs of one lane key into batches of similar length: at most ``MAX_LANES``
-    fibres each, and at least one batch per worker while there are jobs to share."""
+def lane_groups(jobs: list[Job]) -> list[list[Job]]:
+    """Jobs of one lane key in batches of similar length, as few as ``MAX_LANES`` allows."""
     from fibrerun.simulation import MAX_LANES
 
     ordered = sorted(jobs, key=lambda j: j.cost, reverse=True)
-    count = max(-(-len(ordered) // MAX_LANES), min(workers, len(ordered)))
-    size, extra = divmod(len(ordered), count)  # the first ``extra`` batches get one more
+    return _split(ordered, -(-len(ordered) // MAX_LANES))
+
+
+def spread(groups: list[list[Job]], workers: int) -> list[list[Job]]:
+    """Split the costliest group of several jobs in two while there are fewer groups than
+    workers: a batch is faster per fibre, but not faster than two workers."""
+    groups = [sorted(g, key=lambda j: j.cost, reverse=True) for g in groups]
+    while len(groups) < workers:
+        splittable = [g for g in groups if len(g) > 1]
+        if not splittable:
+            break
+        largest = max(splittable, key=lambda g: sum(j.cost for j in g))
+        groups.remove(largest)
+        groups.extend(_split(largest, 2))
+    return groups
+
+
+def _split(ordered: list[Job], count: int) -> list[list[Job]]:
+    """``count`` consecutive runs of near-equal size (the first ones one longer)."""
+    size, extra = divmod(len(ordered), count)
     bounds = [0]
     for k in range(count):
         bounds.append(bounds[-1] + size + (k < extra))

@@ -6,7 +6,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from fibrerun import load_scene, run_scene
-from fibrerun.campaigns.execute import lane_groups
+from fibrerun.campaigns.execute import lane_groups, spread
 from fibrerun.kernels.tridiagonal import solve_exact, solve_listing
 from fibrerun.simulation import MAX_LANES, lane_key, run_scenes
 
@@ -92,11 +92,13 @@ class _Job:
         self.cost = cost
 
 
-@given(jobs=st.integers(1, 80), workers=st.integers(1, 8))
-def test_lane_groups_share_the_workers_and_respect_the_width(jobs, workers):
-    groups = lane_groups([_Job(float(c)) for c in range(jobs)], workers)
-    assert sum(len(g) for g in groups) == jobs
-    assert all(1 <= len(g) <= MAX_LANES for g in groups)
-    assert len(groups) >= min(workers, jobs)
-    costs = [j.cost for g in groups for j in g]
+@given(jobs=st.integers(1, 80), workers=st.integers(1, 8), singles=st.integers(0, 5))
+def test_batches_respect_the_width_and_keep_every_worker_busy(jobs, workers, singles):
+    lanes = lane_groups([_Job(float(c)) for c in range(jobs)])
+    assert sum(len(g) for g in lanes) == jobs and all(1 <= len(g) <= MAX_LANES for g in lanes)
+    assert len(lanes) == -(-jobs // MAX_LANES)  # as few batches as the width allows
+    costs = [j.cost for g in lanes for j in g]
     assert costs == sorted(costs, reverse=True)  # fibres of like length share a batch
+    tasks = spread(lanes + [[_Job(100.0)] for _ in range(singles)], workers)
+    assert sorted(j.cost for g in tasks for j in g) == sorted(costs + [100.0] * singles)
+    assert len(tasks) >= min(workers, jobs + singles)
