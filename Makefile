@@ -4,7 +4,9 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed-stamp
 
-.PHONY: setup run test test-slow bench report clean
+.PHONY: setup run reproduce test test-slow bench report clean
+
+THESIS_CAMPAIGNS := $(addprefix campaigns/,series1.yaml series2.yaml series3.yaml series4.yaml bending.yaml)
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -17,6 +19,10 @@ setup: $(STAMP)
 ## The main job: thesis Series 3 as a campaign on a local dask cluster (about 3 minutes on 2 cores).
 run: $(STAMP)
 	$(BIN)/fibrerun campaign campaigns/series3.yaml
+
+## Series 1-4 and the Appendix E bending series on one cluster, thesis scheme (about 2 minutes on 2 cores).
+reproduce: $(STAMP)
+	$(BIN)/fibrerun campaign $(THESIS_CAMPAIGNS)
 
 ## The test suite (the long thesis runs, marked slow, are left to test-slow).
 test: $(STAMP)
@@ -34,6 +40,7 @@ bench: $(STAMP)
 	$(BIN)/python benchmarks/bench_campaign.py
 	$(BIN)/python benchmarks/bench_stiff.py
 	$(BIN)/python benchmarks/bench_effects.py
+	$(BIN)/python benchmarks/bench_reproduction.py
 
 clean:
 	rm -rf $(VENV) build *.egg-info .pytest_cache .hypothesis

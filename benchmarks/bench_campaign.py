@@ -1,10 +1,12 @@
 """A campaign of 200 short jobs: per-job overhead and parallel efficiency on 2 workers.
 
-Measured in one run: the jobs' own compute (in-process, serially), then campaigns of 200 and
-400 such jobs on a LocalCluster of 1 and of 2 worker processes (the embedded cluster of
-``fibrerun campaign``, its start-up included), with short jobs batched (the default) and one
-job per task. The difference between the two sizes gives the per-job cost free of the fixed
-cost of a campaign (cluster start-up, kernels loaded on the workers).
+Measured in one run: the jobs' own compute (in-process, serially, one ``run_scene`` each),
+then campaigns of 200 and 400 such jobs on a LocalCluster of 1 and of 2 worker processes
+(the embedded cluster of ``fibrerun campaign``, its start-up included): as by default (the
+jobs, one N and dt, advanced 16 at a time by the batched kernel), with fibres not batched
+but short jobs grouped into tasks (``--max-lanes 1``), and one job per task. The difference
+between the two sizes gives the per-job cost free of the fixed cost of a campaign (cluster
+start-up, kernels loaded on the workers); an efficiency above 1 is the batched kernel's.
 
     python benchmarks/bench_campaign.py [--jobs 200]
 """
@@ -49,22 +51,24 @@ def main() -> None:
             run_scene(job.resolved)
         per_job = (time.perf_counter() - tic) / args.jobs
         print(f"# {args.jobs} jobs, N = 10, 80 000 steps each; in-process serial: {1e3 * per_job:.1f} ms per job")
-        print(f"{'workers':>7} {'batching':>9} {f'wall {args.jobs} s':>10} {f'wall {2 * args.jobs} s':>10} "
+        print(f"{'workers':>7} {'tasks':>22} {f'wall {args.jobs} s':>10} {f'wall {2 * args.jobs} s':>10} "
               f"{'fixed s':>8} {'ms/job':>7} {'overhead ms/job':>16} {'efficiency':>10}")
-        for batch_cost, label in ((2.0e7, "on"), (1.0, "off")):
+        for batch_cost, max_lanes, label in ((2.0e7, None, "16 fibres a kernel"), (2.0e7, 1, "short jobs grouped"),
+                                             (1.0, 1, "one job a task")):
             marginal = {}
             for workers in (1, 2):
                 walls = []
                 for campaign in (small, large):
                     tic = time.perf_counter()
-                    run_campaign(campaign, ResultStore(Path(tmp) / f"out-{label}-{workers}-{len(campaign.jobs)}"),
-                                 workers=workers, progress=False, batch_cost=batch_cost)
+                    out = Path(tmp) / f"out-{max_lanes}-{batch_cost}-{workers}-{len(campaign.jobs)}"
+                    run_campaign(campaign, ResultStore(out), workers=workers, progress=False, batch_cost=batch_cost,
+                                 max_lanes=max_lanes)
                     walls.append(time.perf_counter() - tic)
                 marginal[workers] = (walls[1] - walls[0]) / args.jobs
                 fixed = walls[0] - marginal[workers] * args.jobs
                 overhead = marginal[workers] * workers - per_job
                 efficiency = per_job / (workers * marginal[workers])
-                print(f"{workers:>7} {label:>9} {walls[0]:>10.2f} {walls[1]:>10.2f} {fixed:>8.2f} "
+                print(f"{workers:>7} {label:>22} {walls[0]:>10.2f} {walls[1]:>10.2f} {fixed:>8.2f} "
                       f"{1e3 * marginal[workers]:>7.2f} {1e3 * overhead:>16.2f} {efficiency:>10.2f}")
         print("ms/job = (wall 400 - wall 200) / 200; overhead = ms/job x workers - serial ms per job; "
               "efficiency = serial / (workers x ms/job); fixed = cluster start-up and kernel loading")

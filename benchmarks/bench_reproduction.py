@@ -13,7 +13,7 @@ the same trial, whose own time-step error is below 1e-4 (campaigns/convergence.y
 to the precision the thesis printed them with (half a unit of the last digit: 266.6 is
 +-0.05, 1.9e-4 relative).
 
-    python benchmarks/bench_reproduction.py [--dt 0.005] [--workers 2]
+    python benchmarks/bench_reproduction.py [--dt 0.005 0.0025] [--workers 2]
 """
 
 from __future__ import annotations
@@ -50,32 +50,43 @@ def table(results: Path, suffix: str = "") -> pd.DataFrame:
     return pd.concat(frames).set_index(["campaign", "trial"]).sort_index()
 
 
+def differences(df: pd.DataFrame, thesis: pd.DataFrame) -> pd.Series:
+    """Per job moved to li-bdf2: the largest |relative difference| from the thesis-scheme run."""
+    moved = df[(df["scheme"] == "li-bdf2") & (thesis.loc[df.index, "scheme"] == "thesis")]
+    return (moved[OBSERVED] / thesis.loc[moved.index, OBSERVED] - 1.0).abs().max(axis=1)
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--dt", default="0.005", help="li-bdf2 time step (t*)")
+    parser.add_argument("--dt", nargs="+", default=["0.005", "0.0025"], help="li-bdf2 time steps (t*)")
     parser.add_argument("--workers", type=int, default=os.cpu_count())
     args = parser.parse_args()
     with tempfile.TemporaryDirectory() as tmp:
-        results = Path(tmp)
-        walls = {"thesis": reproduce(results, args.workers, None, args.dt),
-                 "li-bdf2": reproduce(results, args.workers, "li-bdf2", args.dt)}
-        thesis, stiff = table(results), table(results, ".li-bdf2")
+        root = Path(tmp)
+        runs = [("thesis", None, reproduce(root / "thesis", args.workers, None, ""), table(root / "thesis"))]
+        for dt in args.dt:
+            wall = reproduce(root / dt, args.workers, "li-bdf2", dt)
+            runs.append(("li-bdf2", dt, wall, table(root / dt, ".li-bdf2")))
+    thesis = runs[0][3]
     print(f"# {os.uname().nodename}: {os.cpu_count()} cores, {args.workers} workers; "
           f"{len(thesis)} jobs of {', '.join(CAMPAIGNS)}")
-    print(f"{'scheme':<9} {'wall s':>7} {'target s':>8} {'ratio':>6} {'CPU s in kernels':>16} {'jobs batched':>12}")
-    for scheme, df in (("thesis", thesis), ("li-bdf2", stiff)):
-        wall = walls[scheme]
-        print(f"{scheme:<9} {wall:>7.1f} {TARGETS[scheme]:>8.0f} {wall / TARGETS[scheme]:>6.2f} {df['wall_s'].sum():>16.1f} "
-              f"{int((df['lanes'] > 1).sum()):>12}")
-    moved = stiff[stiff["scheme"] == "li-bdf2"]
-    diff = (moved[OBSERVED] / thesis.loc[moved.index, OBSERVED] - 1.0).abs()
-    worst = diff.max(axis=1)
-    print(f"\nli-bdf2 at dt = {args.dt}: {len(moved)} of {len(stiff)} jobs moved (the rest need the thesis scheme); "
-          f"|relative difference| from the thesis scheme over t90..t360 and TG:")
-    print(f"  median {worst.median():.1e}, largest {worst.max():.1e} ({' '.join(worst.idxmax())}); "
-          f"{int((worst > 1.9e-4).sum())} jobs beyond 1.9e-4 (the thesis's printed precision of 266.6)")
-    if not math.isnan(worst.max()):
-        print("  per job:", ", ".join(f"{c}/{t} {v:.0e}" for (c, t), v in worst.items()))
+    print(f"{'scheme':<9} {'dt':>7} {'wall s':>7} {'target s':>8} {'ratio':>6} {'CPU s in kernels':>16} "
+          f"{'batched':>7} {'median diff':>11} {'largest diff':>12} {'> 1.9e-4':>8}")
+    for scheme, dt, wall, df in runs:
+        line = (f"{scheme:<9} {dt or 'thesis':>7} {wall:>7.1f} {TARGETS[scheme]:>8.0f} {wall / TARGETS[scheme]:>6.2f} "
+                f"{df['wall_s'].sum():>16.1f} {int((df['lanes'] > 1).sum()):>7}")
+        if dt is not None:
+            worst = differences(df, thesis)
+            line += f" {worst.median():>11.1e} {worst.max():>12.1e} {int((worst > 1.9e-4).sum()):>8}"
+        print(line)
+    print(f"li-bdf2 runs the {int(((runs[-1][3]['scheme'] == 'li-bdf2')).sum())} jobs its effects allow; the others "
+          "(angular correction, the listing's solver) stay on the thesis scheme. diff: |relative difference| from "
+          "the thesis-scheme run over t90..t360 and TG, per job (median, largest, count above 1.9e-4, the printed "
+          "precision of TG = 266.6)")
+    for _, dt, _, df in runs[1:]:
+        worst = differences(df, thesis)
+        if not worst.empty and not math.isnan(worst.max()):
+            print(f"  dt = {dt}:", ", ".join(f"{c}/{t} {v:.0e}" for (c, t), v in worst.items()))
 
 
 if __name__ == "__main__":

@@ -121,6 +121,9 @@ def _cmd_campaign(args) -> int:
     if args.out and len(args.file) > 1:
         print("error: --out takes one campaign; give several a --results root", file=sys.stderr)
         return EXIT_BAD_INPUT
+    if args.max_lanes is not None and args.max_lanes < 1:
+        print("error: --max-lanes must be at least 1", file=sys.stderr)
+        return EXIT_BAD_INPUT
     if args.dt is not None and args.scheme is None:
         print("error: --dt goes with --scheme", file=sys.stderr)
         return EXIT_BAD_INPUT
@@ -146,7 +149,8 @@ def _cmd_campaign(args) -> int:
         return EXIT_OK
     tic = time.perf_counter()
     reports = run_campaigns(list(zip(campaigns, stores)), workers=args.workers, scheduler=args.scheduler,
-                            force=args.force, progress=not args.no_progress, batch_cost=args.batch_cost)
+                            force=args.force, progress=not args.no_progress, batch_cost=args.batch_cost,
+                            max_lanes=args.max_lanes)
     wall = time.perf_counter() - tic
     ok = True
     for campaign, store in zip(campaigns, stores):
@@ -222,6 +226,8 @@ def build_parser() -> argparse.ArgumentParser:
     camp.add_argument("--no-progress", action="store_true", help="no progress bar")
     camp.add_argument("--batch-cost", type=float, default=2.0e7, metavar="ELEMENT_STEPS",
                       help="group jobs cheaper than this into one task (default 2e7)")
+    camp.add_argument("--max-lanes", type=int, default=None, metavar="B",
+                      help="most fibres advanced together by one kernel call (default 16; 1: none)")
     camp.set_defaults(handler=_cmd_campaign)
     status = sub.add_parser("status", help="summarise a campaign's results folder")
     status.add_argument("dir", help="results folder")

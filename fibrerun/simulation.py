@@ -315,11 +315,11 @@ def _warn_unstable(resolved: ResolvedScene) -> None:
                       f"(fibrerun.stability); expect a divergence", StabilityWarning, stacklevel=3)
 
 
-def run_scenes(resolveds: list[ResolvedScene]) -> list[RunResult]:
+def run_scenes(resolveds: list[ResolvedScene], max_lanes: int = MAX_LANES) -> list[RunResult]:
     """Simulate several scenes, batching those the thesis scheme can advance together.
 
-    Scenes with the same ``lane_key`` go through one batched kernel, up to ``MAX_LANES``
-    at a time; the others run one by one. Each result equals ``run_scene`` of its scene,
+    Scenes with the same ``lane_key`` go through one batched kernel, up to ``max_lanes``
+    at a time (1: each alone); the others run one by one. Each result equals ``run_scene`` of its scene,
     bit for bit; ``wall_s`` is then the fibre's share of its batch's time, and
     ``lanes`` says how many fibres shared the kernel at the start.
     """
@@ -332,8 +332,8 @@ def run_scenes(resolveds: list[ResolvedScene]) -> list[RunResult]:
         else:
             groups.setdefault(key, []).append(i)
     for members in groups.values():
-        for start in range(0, len(members), MAX_LANES):
-            chunk = members[start:start + MAX_LANES]
+        for start in range(0, len(members), max_lanes):
+            chunk = members[start:start + max_lanes]
             for i, result in zip(chunk, _run_lanes([resolveds[i] for i in chunk])):
                 results[i] = result
     return results

@@ -71,7 +71,7 @@ def run_job(job_id: str, trial: str, params: dict, scene: dict) -> dict[str, Any
     return _job_row(job_id, trial, lambda: run_scene(_resolve(job_id, scene)))
 
 
-def run_batch(specs: list[tuple]) -> list[dict[str, Any]]:
+def run_batch(specs: list[tuple], max_lanes: int | None = None) -> list[dict[str, Any]]:
     """Run a group of jobs in one task (worker side); fibres of one lane key share a batched
     kernel. If the batch as a whole fails, each job is run (and fails) on its own."""
     from fibrerun.simulation import run_scenes
@@ -80,7 +80,7 @@ def run_batch(specs: list[tuple]) -> list[dict[str, Any]]:
         started = _now()
         try:
             resolved = [_resolve(spec[0], spec[3]) for spec in specs]
-            results = run_scenes(resolved)
+            results = run_scenes(resolved, *([max_lanes] if max_lanes else []))
         except Exception:  # find out which job it was: run them one by one
             pass
         else:
@@ -97,7 +97,7 @@ def warm_kernels(scenes: list[tuple[dict, bool]]) -> float:
     return sum(compile_kernel(load_scene(scene), batched) for scene, batched in scenes)
 
 
-def batches(jobs: list[Job], batch_cost: float, workers: int = 1) -> list[list[Job]]:
+def batches(jobs: list[Job], batch_cost: float, workers: int = 1, max_lanes: int | None = None) -> list[list[Job]]:
     """Tasks, longest first: fibres of one lane key together (``lane_groups``), the other
     jobs alone, or packed into groups of about ``batch_cost`` when cheaper than that; then
     groups are split while there are fewer tasks than workers (``spread``)."""
@@ -105,14 +105,15 @@ def batches(jobs: list[Job], batch_cost: float, workers: int = 1) -> list[list[J
 
     by_key: dict[tuple, list[Job]] = {}
     for job in jobs:
-        by_key.setdefault(lane_key(job.resolved) or ("alone", job.id), []).append(job)
+        key = lane_key(job.resolved) if max_lanes != 1 else None
+        by_key.setdefault(key or ("alone", job.id), []).append(job)
     groups: list[list[Job]] = []
     singles: list[Job] = []
     for members in by_key.values():
         if len(members) == 1:
             singles.extend(members)
         else:
-            groups.extend(lane_groups(members))
+            groups.extend(lane_groups(members, max_lanes))
     current: list[Job] = []
     for job in sorted(singles, key=lambda j: j.cost, reverse=True):
         if job.cost >= batch_cost:
@@ -127,12 +128,13 @@ def batches(jobs: list[Job], batch_cost: float, workers: int = 1) -> list[list[J
     return sorted(spread(groups, workers), key=lambda g: sum(j.cost for j in g), reverse=True)
 
 
-def lane_groups(jobs: list[Job]) -> list[list[Job]]:
-    """Jobs of one lane key in batches of similar length, as few as ``MAX_LANES`` allows."""
+def lane_groups(jobs: list[Job], max_lanes: int | None = None) -> list[list[Job]]:
+    """Jobs of one lane key in batches of similar length, as few as ``max_lanes`` (default
+    ``MAX_LANES``) allows."""
     from fibrerun.simulation import MAX_LANES
 
     ordered = sorted(jobs, key=lambda j: j.cost, reverse=True)
-    return _split(ordered, -(-len(ordered) // MAX_LANES))
+    return _split(ordered, -(-len(ordered) // (max_lanes or MAX_LANES)))
 
 
 def spread(groups: list[list[Job]], workers: int) -> list[list[Job]]:
@@ -206,12 +208,15 @@ def run_campaigns(
     force: bool = False,
     progress: bool = True,
     batch_cost: float = DEFAULT_BATCH_COST,
+    max_lanes: int | None = None,
     say: Callable[[str], None] = lambda msg: tqdm.write(msg, file=sys.stderr),
 ) -> dict[str, CampaignRun]:
     """Run several campaigns' missing jobs on one cluster, longest first across all of them.
 
     A job that two campaigns share (the same scene) runs once; its row goes to each
-    campaign's store. Returns each campaign's ``CampaignRun`` by name.
+    campaign's store. ``max_lanes`` caps the fibres of one batched kernel call (1: none
+    batched; default ``fibrerun.simulation.MAX_LANES``). Returns each campaign's
+    ``CampaignRun`` by name.
     """
     from dask.distributed import as_completed
 
@@ -228,7 +233,7 @@ def run_campaigns(
         return reports
     todo = [entries[0][2] for entries in owners.values()]
     client, cluster = _open_client(workers, scheduler)
-    groups = batches(todo, batch_cost, len(client.scheduler_info()["workers"]))
+    groups = batches(todo, batch_cost, len(client.scheduler_info()["workers"]), max_lanes)
     representatives = kernel_representatives(groups)
     warm_kernels(representatives)  # compile here, once: workers only load the cache
 
@@ -247,7 +252,7 @@ def run_campaigns(
         queue = iter(specs)
         pending = as_completed()
         for spec in [s for _, s in zip(range(window), queue)]:
-            pending.add(client.submit(run_batch, spec, pure=False, retries=1))
+            pending.add(client.submit(run_batch, spec, max_lanes, pure=False, retries=1))
         for future in pending:
             for result in future.result():
                 for campaign, store, job in owners[result["row"]["job_id"]]:
@@ -266,7 +271,7 @@ def run_campaigns(
                 bar.set_postfix(failed=failures)
             nxt = next(queue, None)
             if nxt is not None:
-                pending.add(client.submit(run_batch, nxt, pure=False, retries=1))
+                pending.add(client.submit(run_batch, nxt, max_lanes, pure=False, retries=1))
     except KeyboardInterrupt:
         for report in reports.values():
             report.interrupted = True

@@ -16,19 +16,21 @@ from fibrerun._jit import inlined_kernel, kernel
 
 @inlined_kernel
 def _eliminate(s, d, r, inv_from, p_from, r_from):
-    """One elimination row across the lanes: ``q = s / d_from``, ``d <- 1 / (d - q p_from)``,
-    ``r -= q r_from``, with ``inv_from = 1 / d_from`` (pivots are kept as reciprocals)."""
+    """One elimination row across the lanes: ``d <- 1 / (d - s p_from / d_from)``,
+    ``r -= (s / d_from) r_from``, with ``inv_from = 1 / d_from`` (pivots are kept as
+    reciprocals; ``s p_from`` does not wait on the pivot, so the recurrence is one multiply,
+    one subtraction and the division)."""
     for b in range(d.size):
-        q = s[b] * inv_from[b]
-        d[b] = 1.0 / (d[b] - q * p_from[b])
-        r[b] -= q * r_from[b]
+        d[b] = 1.0 / (d[b] - (s[b] * p_from[b]) * inv_from[b])
+        r[b] -= (s[b] * inv_from[b]) * r_from[b]
 
 
 @inlined_kernel
 def _substitute(r, c, r_from, inv):
-    """One back-substitution row across the lanes: ``r = (r - c r_from) / d``, ``inv = 1 / d``."""
+    """One back-substitution row across the lanes: ``r = (r - c r_from) / d``, ``inv = 1 / d``,
+    as ``r inv - (c inv) r_from`` (only the last multiply and the subtraction wait on r_from)."""
     for b in range(r.size):
-        r[b] = (r[b] - c[b] * r_from[b]) * inv[b]
+        r[b] = r[b] * inv[b] - (c[b] * inv[b]) * r_from[b]
 
 
 @inlined_kernel
@@ -39,7 +41,8 @@ def solve_exact(sub, diag, sup, rhs, lanes=1):
     loop, then p is solved and the solution substituted outwards both ways: two independent
     recurrences of half the length, where the Thomas algorithm has one, every row waiting
     on the one before. Pivots are kept as reciprocals, so a row costs one division and the
-    substitution none. No pivoting: the no-slip matrix is strictly diagonally dominant
+    substitution none, and each row's products that do not wait on the previous row are
+    formed apart from the recurrence. No pivoting: the no-slip matrix is strictly diagonally dominant
     (|diag| = 2/C_tr + 2/C_rot > |sub| + |sup|). ``diag`` is left holding reciprocal pivots.
     """
     m = rhs.size // lanes
@@ -52,13 +55,11 @@ def solve_exact(sub, diag, sup, rhs, lanes=1):
         for k in range(1, m - 1 - p):
             i = k
             if i < p:
-                q = sub[i] * diag[i - 1]
-                diag[i] = 1.0 / (diag[i] - q * sup[i - 1])
-                rhs[i] -= q * rhs[i - 1]
+                diag[i] = 1.0 / (diag[i] - (sub[i] * sup[i - 1]) * diag[i - 1])
+                rhs[i] -= (sub[i] * diag[i - 1]) * rhs[i - 1]
             j = m - 1 - k
-            q = sup[j] * diag[j + 1]
-            diag[j] = 1.0 / (diag[j] - q * sub[j + 1])
-            rhs[j] -= q * rhs[j + 1]
+            diag[j] = 1.0 / (diag[j] - (sup[j] * sub[j + 1]) * diag[j + 1])
+            rhs[j] -= (sup[j] * diag[j + 1]) * rhs[j + 1]
         d = diag[p]
         r = rhs[p]
         if p >= 1:
@@ -73,9 +74,9 @@ def solve_exact(sub, diag, sup, rhs, lanes=1):
         for k in range(1, m - p):
             i = p - k
             if i >= 0:
-                rhs[i] = (rhs[i] - sup[i] * rhs[i + 1]) * diag[i]
+                rhs[i] = rhs[i] * diag[i] - (sup[i] * diag[i]) * rhs[i + 1]
             j = p + k
-            rhs[j] = (rhs[j] - sub[j] * rhs[j - 1]) * diag[j]
+            rhs[j] = rhs[j] * diag[j] - (sub[j] * diag[j]) * rhs[j - 1]
         return
 
     def row(a, i):

@@ -39,7 +39,7 @@ def write_campaign(tmp_path, spec, name="campaign.yaml"):
 
 def slow_jobs(n_jobs, seconds_each=1.0, name="slow"):
     """Jobs of about ``seconds_each`` of compute, as a zip sweep over the run length."""
-    t_end = [seconds_each * 28.0 + 0.01 * i for i in range(n_jobs)]  # ~280 ns per step at N = 10, dt 1e-5
+    t_end = [seconds_each * 50.0 + 0.01 * i for i in range(n_jobs)]  # ~200 ns per step at N = 10, dt 1e-5
     base = {**BASE, "integrator": {"dt": 1.0e-5}, "stop": {"t_end": 1.0}, "record": None}
     return {"name": name, "base": base, "sweep": {"stop.t_end": t_end}}
 
@@ -171,7 +171,8 @@ def cli(*args):
 def test_interrupted_campaign_resumes_without_redoing_jobs(tmp_path, how):
     path = write_campaign(tmp_path, slow_jobs(8))
     out, reference = tmp_path / "out", tmp_path / "reference"
-    args = ["campaign", str(path), "--out", str(out), "--workers", "2", "--no-progress", "--batch-cost", "1"]
+    args = ["campaign", str(path), "--out", str(out), "--workers", "2", "--no-progress", "--batch-cost", "1",
+            "--max-lanes", "1"]  # one job a task, so that some finish before the interruption
     proc = subprocess.Popen(cli(*args), stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, start_new_session=True)
     try:
         wait_for_results(out, 2, proc)
@@ -203,7 +204,7 @@ def test_a_killed_worker_is_survived(tmp_path, dask_cluster):
     path = write_campaign(tmp_path, slow_jobs(6, seconds_each=1.5))
     out = tmp_path / "out"
     proc = subprocess.Popen(cli("campaign", str(path), "--out", str(out), "--scheduler", address, "--no-progress",
-                                "--batch-cost", "1"), stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+                                "--batch-cost", "1", "--max-lanes", "1"), stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
     done_before = wait_for_results(out, 1, proc)
     workers[0].kill()  # mid-job: each worker holds a job while any remain
     assert len(done_before) < 6
