@@ -8,10 +8,10 @@ LAPACK's gbsv arrangement, by rows, factorising and solving one right-hand side 
 
 from __future__ import annotations
 
-from fibrerun._jit import kernel
+from fibrerun._jit import inlined_kernel, kernel
 
 
-@kernel
+@inlined_kernel
 def band_add(ab, kl, i, j, value):
     """A[i, j] += value."""
     ab[i, j - i + kl] += value

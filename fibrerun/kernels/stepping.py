@@ -7,7 +7,7 @@ from __future__ import annotations
 
 from typing import NamedTuple
 
-from fibrerun._jit import kernel
+from fibrerun._jit import inlined_kernel
 from fibrerun.kernels.geometry import chord_deflection
 from fibrerun.kernels.guard import check_and_record
 from fibrerun.kernels.orientation import track_quarters, unwrapped_orientation
@@ -40,14 +40,14 @@ class StepConstants(NamedTuple):
     tol: float  # adaptive stepping: local error per step, in fibre lengths
 
 
-@kernel
+@inlined_kernel
 def after_step(x, y, theta, u, v, w, t, h, c, orient, counters, crossing_t, crossing_defl, extremes, failure):
     """Count the step of size h that ended at t, record crossings, check the stop angle and
     (every few steps) the guard.
 
-    A call costs about 150 ns a step whatever its body (13 arrays go in), which the implicit
-    and rigid steps can afford; the thesis scheme's hot loop writes the same steps out
-    (``fibrerun.kernels.thesis``).
+    Inlined: as a call it cost about 150 ns a step whatever its body (13 arrays go in). The
+    thesis scheme does the same per fibre of a batch, with a first pass that skips the
+    fibres far from any event (``fibrerun.kernels.thesis``).
     """
     n = x.size
     counters[0] += 1
