@@ -16,11 +16,11 @@ $(STAMP): pyproject.toml
 
 setup: $(STAMP)
 
-## The main job: thesis Series 3 as a campaign on a local dask cluster (about 3 minutes on 2 cores).
+## The main job: thesis Series 3 as a campaign on a local dask cluster (about 2 minutes on 2 cores).
 run: $(STAMP)
 	$(BIN)/fibrerun campaign campaigns/series3.yaml
 
-## Series 1-4 and the Appendix E bending series on one cluster, thesis scheme (about 2 minutes on 2 cores).
+## Series 1-4 and the Appendix E bending series on one cluster, thesis scheme (about 2.5 minutes on 2 cores).
 reproduce: $(STAMP)
 	$(BIN)/fibrerun campaign $(THESIS_CAMPAIGNS)
 

@@ -36,7 +36,7 @@ def main() -> None:
     args = parser.parse_args()
 
     from fibrerun.campaigns import ResultStore, load_campaign, run_campaign
-    from fibrerun.simulation import run_scene
+    from fibrerun.simulation import run_scene, run_scenes
 
     with tempfile.TemporaryDirectory() as tmp:
         campaigns = {}
@@ -45,7 +45,8 @@ def main() -> None:
             path.write_text(yaml.safe_dump(campaign_spec(n_jobs)))
             campaigns[n_jobs] = load_campaign(path)
         small, large = campaigns[args.jobs], campaigns[2 * args.jobs]
-        run_scene(small.jobs[0].resolved)  # warm
+        run_scene(small.jobs[0].resolved)  # compile or load both kernels (one fibre, a batch) before timing
+        run_scenes([small.jobs[0].resolved, small.jobs[1].resolved])
         tic = time.perf_counter()
         for job in small.jobs:
             run_scene(job.resolved)

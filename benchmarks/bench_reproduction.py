@@ -4,8 +4,8 @@ on the thesis scheme and on the stiff-stable li-bdf2, against the issue's 2 min 
 Each is one ``fibrerun campaign`` command over the five campaign files (one LocalCluster,
 jobs longest first across all campaigns, compatible fibres batched), into a fresh results
 folder, timed from the command's start to its end: cluster start-up, kernel loading and
-Parquet writes included; kernels come from the on-disk cache (a cold compile is measured
-apart in bench_kernels.py). li-bdf2 runs every trial that its effects allow (the angular
+Parquet writes included; every kernel is compiled (or loaded) once before the timed runs, so
+they load it from the on-disk cache (a cold compile is measured apart in bench_kernels.py). li-bdf2 runs every trial that its effects allow (the angular
 correction and the listing's solver are the thesis scheme's alone; those trials stay on it).
 
 Accuracy of the li-bdf2 run: each crossing time and TG against the thesis-scheme run of
@@ -56,11 +56,24 @@ def differences(df: pd.DataFrame, thesis: pd.DataFrame) -> pd.Series:
     return (moved[OBSERVED] / thesis.loc[moved.index, OBSERVED] - 1.0).abs().max(axis=1)
 
 
+def warm(dts: list[str]) -> None:
+    """Compile every kernel the timed runs will use, so that they only load it."""
+    from fibrerun.campaigns import load_campaign
+    from fibrerun.campaigns.execute import batches, kernel_representatives, warm_kernels
+
+    campaigns = [load_campaign(ROOT / "campaigns" / f"{c}.yaml") for c in CAMPAIGNS]
+    variants = [campaigns] + [[c.with_integrator("li-bdf2", float(dt))[0] for c in campaigns] for dt in dts]
+    for variant in variants:
+        jobs = [job for c in variant for job in c.jobs]
+        warm_kernels(kernel_representatives(batches(jobs, 2.0e7, os.cpu_count())))
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--dt", nargs="+", default=["0.005", "0.0025"], help="li-bdf2 time steps (t*)")
     parser.add_argument("--workers", type=int, default=os.cpu_count())
     args = parser.parse_args()
+    warm(args.dt)
     with tempfile.TemporaryDirectory() as tmp:
         root = Path(tmp)
         runs = [("thesis", None, reproduce(root / "thesis", args.workers, None, ""), table(root / "thesis"))]
