@@ -10,27 +10,39 @@ of them, and the loop vectorises. Each system gets exactly the operations of a l
 from __future__ import annotations
 
 import numpy as np
+from numba import uint64
 
 from fibrerun._jit import inlined_kernel, kernel
 
 
 @inlined_kernel
-def _eliminate(s, d, r, inv_from, p_from, r_from):
-    """One elimination row across the lanes: ``d <- 1 / (d - s p_from / d_from)``,
-    ``r -= (s / d_from) r_from``, with ``inv_from = 1 / d_from`` (pivots are kept as
-    reciprocals; ``s p_from`` does not wait on the pivot, so the recurrence is one multiply,
-    one subtraction and the division)."""
-    for b in range(d.size):
-        d[b] = 1.0 / (d[b] - (s[b] * p_from[b]) * inv_from[b])
-        r[b] -= (s[b] * inv_from[b]) * r_from[b]
+def _eliminate(s, d, r, p, row, prev, lanes):
+    """Row ``row`` eliminated with row ``prev``, across the lanes: ``d <- 1 / (d - s p_prev /
+    d_prev)``, ``r -= (s / d_prev) r_prev``, the pivots kept as reciprocals (``s p_prev`` does
+    not wait on the pivot, so the recurrence is one multiply, one subtraction and the
+    division). Offsets are unsigned: no negative-index handling, so the loop vectorises."""
+    width = uint64(lanes)
+    here = uint64(row) * width
+    there = uint64(prev) * width
+    for b in range(width):
+        j = here + b
+        k = there + b
+        d[j] = 1.0 / (d[j] - (s[j] * p[k]) * d[k])
+        r[j] -= (s[j] * d[k]) * r[k]
 
 
 @inlined_kernel
-def _substitute(r, c, r_from, inv):
-    """One back-substitution row across the lanes: ``r = (r - c r_from) / d``, ``inv = 1 / d``,
-    as ``r inv - (c inv) r_from`` (only the last multiply and the subtraction wait on r_from)."""
-    for b in range(r.size):
-        r[b] = r[b] * inv[b] - (c[b] * inv[b]) * r_from[b]
+def _substitute(r, c, d, row, nxt, lanes):
+    """Row ``row`` of the solution from row ``nxt``, across the lanes: ``r = (r - c r_nxt) / d``
+    as ``r inv - (c inv) r_nxt`` with ``d`` holding ``inv = 1 / d`` (only the last multiply and
+    the subtraction wait on ``r_nxt``)."""
+    width = uint64(lanes)
+    here = uint64(row) * width
+    there = uint64(nxt) * width
+    for b in range(width):
+        j = here + b
+        k = there + b
+        r[j] = r[j] * d[j] - (c[j] * d[j]) * r[k]
 
 
 @inlined_kernel
@@ -79,39 +91,35 @@ def solve_exact(sub, diag, sup, rhs, lanes=1):
             rhs[j] = rhs[j] * diag[j] - (sub[j] * diag[j]) * rhs[j - 1]
         return
 
-    def row(a, i):
-        return a[i * lanes:(i + 1) * lanes]
-
     for i in (0, m - 1):
         if (i < p) or (i > p):
-            d = row(diag, i)
-            for b in range(lanes):
-                d[b] = 1.0 / d[b]
+            for b in range(i * lanes, (i + 1) * lanes):
+                diag[b] = 1.0 / diag[b]
     for k in range(1, m - 1 - p):
         i = k
         if i < p:
-            _eliminate(row(sub, i), row(diag, i), row(rhs, i), row(diag, i - 1), row(sup, i - 1), row(rhs, i - 1))
+            _eliminate(sub, diag, rhs, sup, i, i - 1, lanes)
         j = m - 1 - k
-        _eliminate(row(sup, j), row(diag, j), row(rhs, j), row(diag, j + 1), row(sub, j + 1), row(rhs, j + 1))
-    d, r = row(diag, p), row(rhs, p)
+        _eliminate(sup, diag, rhs, sub, j, j + 1, lanes)
     for b in range(lanes):
-        dp = d[b]
-        rp = r[b]
+        i = p * lanes + b
+        dp = diag[i]
+        rp = rhs[i]
         if p >= 1:
-            q = sub[p * lanes + b] * diag[(p - 1) * lanes + b]
-            dp -= q * sup[(p - 1) * lanes + b]
-            rp -= q * rhs[(p - 1) * lanes + b]
+            q = sub[i] * diag[i - lanes]
+            dp -= q * sup[i - lanes]
+            rp -= q * rhs[i - lanes]
         if p + 1 < m:
-            q = sup[p * lanes + b] * diag[(p + 1) * lanes + b]
-            dp -= q * sub[(p + 1) * lanes + b]
-            rp -= q * rhs[(p + 1) * lanes + b]
-        r[b] = rp / dp
+            q = sup[i] * diag[i + lanes]
+            dp -= q * sub[i + lanes]
+            rp -= q * rhs[i + lanes]
+        rhs[i] = rp / dp
     for k in range(1, m - p):
         i = p - k
         if i >= 0:
-            _substitute(row(rhs, i), row(sup, i), row(rhs, i + 1), row(diag, i))
+            _substitute(rhs, sup, diag, i, i + 1, lanes)
         j = p + k
-        _substitute(row(rhs, j), row(sub, j), row(rhs, j - 1), row(diag, j))
+        _substitute(rhs, sub, diag, j, j - 1, lanes)
 
 
 @inlined_kernel
