@@ -47,6 +47,15 @@ def observed_order(knobs, errors, floor) -> float:
     return float(np.polyfit(x, y, 1)[0])
 
 
+def _shared_note(results) -> str:
+    """Which runs shared a batched kernel call (same N, dt and effects), whose wall time is a share."""
+    shared = sorted(trial for trial, row in results.rows.items() if (row.get("lanes") or 1) > 1)
+    if not shared:
+        return ""
+    return ("; " + ", ".join(shared) + " shared a batched kernel call with another trial at the same step, and count "
+            "their share of its time, about what one fibre of a batch costs")
+
+
 def accuracy_section(results, fig_dir) -> tuple[list[Block], list[figs.Plotted]]:
     runs = _runs(results)
     blocks: list[Block] = [Heading(2, "What accuracy costs in time"), Paragraph(
@@ -54,7 +63,7 @@ def accuracy_section(results, fig_dir) -> tuple[list[Block], list[figs.Plotted]]
         "steps below its stability bound, the linearly implicit li-euler and li-bdf2 from dt = 0.04 down, and "
         "li-euler with adaptive steps at falling tolerances. The reference TG is li-bdf2 at dt = 0.00125 and 0.0025 "
         "extrapolated (second order). Wall times are the simulation's own, on this machine, with two jobs running "
-        "at a time on its two cores.")]
+        "at a time on its two cores" + _shared_note(results) + ".")]
     table, orders, made = [], [], []
     fig_t, axes_t = figs.plt.subplots(1, len(runs), figsize=(3.6 * len(runs), 3.4), squeeze=False)
     fig_s, axes_s = figs.plt.subplots(1, len(runs), figsize=(3.6 * len(runs), 3.4), squeeze=False)
