@@ -146,7 +146,7 @@ def make_thesis_advance(drag: bool, stretching: bool, bending: bool, no_slip: bo
             # per fibre: crossings, the stop angle, every few steps the guard. A first pass over
             # the fibres (it vectorises) finds the few that need more: past a quarter boundary
             # either way, or in the stop angle's quarter (stepping.after_step does the same
-            # for one fibre; as a call it costs 150 ns a step)
+            # for the one fibre of an implicit or rigid step)
             step += 1
             t = step * c.dt
             now, before = ends[step % 2], ends[(step - 1) % 2]
