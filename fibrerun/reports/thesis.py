@@ -308,7 +308,7 @@ def build_thesis_report(results: dict[str, CampaignResults], out_dir: Path) -> t
         "Observed orders near 0 mean the differences are at round-off."))
     b.append(Table(["trial", "dt", "TG(dt)", "TG(dt/2)", "TG(dt/4)", "extrapolated", "observed order", "error at dt"],
                    conv_rows, "Time-step convergence of TG, Series 3 and 4"))
-    made.append(figs.against([pub3["trials"][t]["k_el"] for t in s3], [s3[t]["TG"] for t in pub3["trials"]],
+    made.append(figs.against([pub3["trials"][t]["k_el"] for t in pub3["trials"]], [s3[t]["TG"] for t in pub3["trials"]],
                              [p["k_el"] for p in pub3["trials"].values()], [p["TG"] for p in pub3["trials"].values()],
                              fig_dir / "fig-3.22.png", "Fig. 3.22: TG against k_el, Series 3", "k_el = E / (eta G)", "TG",
                              logx=True, extra={"fibrerun, converged in dt": (
