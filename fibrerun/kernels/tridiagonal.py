@@ -16,14 +16,20 @@ from fibrerun._jit import inlined_kernel, kernel
 
 
 @inlined_kernel
+def _rows(row, other, lanes):
+    """(lanes, offset of ``row``, offset of ``other``) as unsigned integers: indexing with
+    them needs no negative-index handling, so the loops across the lanes vectorise."""
+    width = uint64(lanes)
+    return width, uint64(row) * width, uint64(other) * width
+
+
+@inlined_kernel
 def _eliminate(s, d, r, p, row, prev, lanes):
     """Row ``row`` eliminated with row ``prev``, across the lanes: ``d <- 1 / (d - s p_prev /
     d_prev)``, ``r -= (s / d_prev) r_prev``, the pivots kept as reciprocals (``s p_prev`` does
     not wait on the pivot, so the recurrence is one multiply, one subtraction and the
-    division). Offsets are unsigned: no negative-index handling, so the loop vectorises."""
-    width = uint64(lanes)
-    here = uint64(row) * width
-    there = uint64(prev) * width
+    division)."""
+    width, here, there = _rows(row, prev, lanes)
     for b in range(width):
         j = here + b
         k = there + b
@@ -36,9 +42,7 @@ def _substitute(r, c, d, row, nxt, lanes):
     """Row ``row`` of the solution from row ``nxt``, across the lanes: ``r = (r - c r_nxt) / d``
     as ``r inv - (c inv) r_nxt`` with ``d`` holding ``inv = 1 / d`` (only the last multiply and
     the subtraction wait on ``r_nxt``)."""
-    width = uint64(lanes)
-    here = uint64(row) * width
-    there = uint64(nxt) * width
+    width, here, there = _rows(row, nxt, lanes)
     for b in range(width):
         j = here + b
         k = there + b
@@ -59,38 +63,6 @@ def solve_exact(sub, diag, sup, rhs, lanes=1):
     """
     m = rhs.size // lanes
     p = (m - 1) // 2
-    if lanes == 1:  # the same operations without the per-row views, which cost 4 ns a row
-        if p > 0:
-            diag[0] = 1.0 / diag[0]
-        if m - 1 > p:
-            diag[m - 1] = 1.0 / diag[m - 1]
-        for k in range(1, m - 1 - p):
-            i = k
-            if i < p:
-                diag[i] = 1.0 / (diag[i] - (sub[i] * sup[i - 1]) * diag[i - 1])
-                rhs[i] -= (sub[i] * diag[i - 1]) * rhs[i - 1]
-            j = m - 1 - k
-            diag[j] = 1.0 / (diag[j] - (sup[j] * sub[j + 1]) * diag[j + 1])
-            rhs[j] -= (sup[j] * diag[j + 1]) * rhs[j + 1]
-        d = diag[p]
-        r = rhs[p]
-        if p >= 1:
-            q = sub[p] * diag[p - 1]
-            d -= q * sup[p - 1]
-            r -= q * rhs[p - 1]
-        if p + 1 < m:
-            q = sup[p] * diag[p + 1]
-            d -= q * sub[p + 1]
-            r -= q * rhs[p + 1]
-        rhs[p] = r / d
-        for k in range(1, m - p):
-            i = p - k
-            if i >= 0:
-                rhs[i] = rhs[i] * diag[i] - (sup[i] * diag[i]) * rhs[i + 1]
-            j = p + k
-            rhs[j] = rhs[j] * diag[j] - (sub[j] * diag[j]) * rhs[j - 1]
-        return
-
     for i in (0, m - 1):
         if (i < p) or (i > p):
             for b in range(i * lanes, (i + 1) * lanes):
@@ -132,26 +104,15 @@ def solve_listing(sub, diag, sup, rhs, lanes=1):
     reproduces Trial 1(a). Leaves ``diag`` unchanged; overwrites ``rhs``.
     """
     n = rhs.size // lanes
-    if lanes == 1:  # as in solve_exact
-        for i in range(1, n):
-            r = np.float64(np.float32(sub[i] / diag[i - 1]))
-            rhs[i] -= r * rhs[i - 1]
-        rhs[n - 1] /= diag[n - 1]
-        for i in range(n - 2, -1, -1):
-            rhs[i] = (rhs[i] - sup[i] * rhs[i + 1]) / diag[i]
-        return
     for i in range(1, n):
-        o = i * lanes
-        s, dp, r_, rp = sub[o:o + lanes], diag[o - lanes:o], rhs[o:o + lanes], rhs[o - lanes:o]
-        for b in range(lanes):
-            r = np.float64(np.float32(s[b] / dp[b]))
-            r_[b] -= r * rp[b]
-    o = (n - 1) * lanes
-    d, r_ = diag[o:o + lanes], rhs[o:o + lanes]
-    for b in range(lanes):
-        r_[b] /= d[b]
+        width, here, there = _rows(i, i - 1, lanes)
+        for b in range(width):
+            r = np.float64(np.float32(sub[here + b] / diag[there + b]))
+            rhs[here + b] -= r * rhs[there + b]
+    width, last, _ = _rows(n - 1, n - 1, lanes)
+    for b in range(width):
+        rhs[last + b] /= diag[last + b]
     for i in range(n - 2, -1, -1):
-        o = i * lanes
-        d, p, r_, rn = diag[o:o + lanes], sup[o:o + lanes], rhs[o:o + lanes], rhs[o + lanes:o + 2 * lanes]
-        for b in range(lanes):
-            r_[b] = (r_[b] - p[b] * rn[b]) / d[b]
+        width, here, there = _rows(i, i + 1, lanes)
+        for b in range(width):
+            rhs[here + b] = (rhs[here + b] - sup[here + b] * rhs[there + b]) / diag[here + b]
