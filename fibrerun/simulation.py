@@ -17,6 +17,7 @@ import pandas as pd
 import pyarrow as pa
 
 from fibrerun import __version__
+from fibrerun._jit import hot_loop_vectorisation
 from fibrerun.kernels.guard import (
     BOND_STRAIN,
     DEFLECTION_MAX,
@@ -188,10 +189,11 @@ def compile_kernel(resolved: ResolvedScene, batched: bool = False) -> float:
 
     ``batched`` asks for the thesis scheme's many-fibre variant."""
     tic = time.perf_counter()
-    if uses_lanes(resolved):
-        _thesis_kernel(resolved, batched)(*_lane_args([resolved]), 0)
-    else:
-        _advance_kernel(resolved)(*_kernel_args(resolved), 0, 0.0)
+    with hot_loop_vectorisation():
+        if uses_lanes(resolved):
+            _thesis_kernel(resolved, batched)(*_lane_args([resolved]), 0)
+        else:
+            _advance_kernel(resolved)(*_kernel_args(resolved), 0, 0.0)
     return time.perf_counter() - tic
 
 
