@@ -27,7 +27,7 @@ from fibrerun.kernels.guard import (
     STRAIN_MAX,
     STRAIN_MIN,
 )
-from fibrerun.kernels.implicit import SINGULAR, make_implicit_advance, system_shape
+from fibrerun.kernels.implicit import SINGULAR, make_implicit_advance, system_size
 from fibrerun.kernels.orientation import boundary_direction
 from fibrerun.kernels.rigid import make_rigid_advance
 from fibrerun.kernels.stepping import DIVERGED, RUNNING, STOPPED, StepConstants
@@ -217,7 +217,7 @@ def _kernel_args(resolved: ResolvedScene) -> KernelArgs:
     extremes = np.zeros(N_EXTREMES)
     extremes[STRAIN_MIN], extremes[STRAIN_MAX] = math.inf, -math.inf
     implicit = resolved.scene.integrator.scheme != "thesis" and not resolved.rigid
-    system = np.zeros(system_shape(n, "inextensible" in resolved.effects) if implicit else (1, 1))
+    system = np.zeros(system_size(n, "inextensible" in resolved.effects) if implicit else 1)
     if resolved.rigid:  # the body state (x_c, y_c, phi, u_c, v_c, phi') and the start angle
         history = np.zeros((2, max(n, 6)))
         phi0 = math.radians(resolved.scene.start.tilt_deg)

@@ -48,11 +48,12 @@ def stride(inextensible: bool) -> int:
     return 5 if inextensible else 4
 
 
-def system_shape(elements: int, inextensible: bool) -> tuple[int, int]:
-    """Shape of the array holding the band (3 kl + 1 columns) and the right-hand side."""
+def system_size(elements: int, inextensible: bool) -> int:
+    """Length of the flat array holding the band (rows of 3 kl + 1, C-contiguous) and then
+    the right-hand side."""
     s = stride(inextensible)
     kl = s + 2
-    return s * elements, 3 * kl + 2
+    return s * elements * (3 * kl + 2)
 
 
 @functools.cache
@@ -78,8 +79,8 @@ def make_implicit_advance(bdf2: bool, drag: bool, inertia: bool, stretching: boo
         x, y, theta, u, v, w = state[0], state[1], state[2], state[3], state[4], state[5]
         n = x.size
         nu = S * n - (S - 3)
-        ab = system[:nu, :WIDTH]
-        rhs = system[:nu, WIDTH]
+        ab = system[:nu * WIDTH].reshape((nu, WIDTH))
+        rhs = system[nu * WIDTH:nu * (WIDTH + 1)]
         nx, ny, length = work[NX], work[NY], work[LENGTH]
         xs, ys, ths = work[XS], work[YS], work[THS]
         cx, cy, clen = work[CX], work[CY], work[CLEN]
