@@ -146,9 +146,11 @@ def lane_key(resolved: ResolvedScene) -> tuple | None:
 
 
 def _thesis_kernel(resolved: ResolvedScene, batched: bool):
+    """The thesis scheme's kernel for the scene's effects, compiled (see ``_compiled``)."""
     e = resolved.effects
-    return make_thesis_advance("drag" in e, "stretching" in e, "bending" in e, "no_slip" in e,
-                               "angular_correction" in e, resolved.scene.integrator.tridiagonal == "listing", batched)
+    kernel = make_thesis_advance("drag" in e, "stretching" in e, "bending" in e, "no_slip" in e,
+                                 "angular_correction" in e, resolved.scene.integrator.tridiagonal == "listing", batched)
+    return _compiled(kernel, lambda: (*_lane_args([resolved]), 0))
 
 
 def _advance_kernel(resolved: ResolvedScene):
@@ -157,11 +159,23 @@ def _advance_kernel(resolved: ResolvedScene):
     e = resolved.effects
     scheme = resolved.scene.integrator.scheme
     if resolved.rigid:
-        return make_rigid_advance("inertia" in e)
-    if scheme == "thesis":
+        kernel = make_rigid_advance("inertia" in e)
+    elif scheme == "thesis":
         raise ValueError("the thesis scheme's kernel takes lane arguments: see _thesis_kernel, _lane_args")
-    return make_implicit_advance(scheme == "li-bdf2", "drag" in e, "inertia" in e, "stretching" in e,
-                                 "inextensible" in e, "bending" in e, "no_slip" in e, resolved.adaptive)
+    else:
+        kernel = make_implicit_advance(scheme == "li-bdf2", "drag" in e, "inertia" in e, "stretching" in e,
+                                       "inextensible" in e, "bending" in e, "no_slip" in e, resolved.adaptive)
+    return _compiled(kernel, lambda: (*_kernel_args(resolved), 0, 0.0))
+
+
+def _compiled(kernel, zero_step_args):
+    """``kernel`` compiled (or loaded from the disk cache) by a call that takes no step, inside
+    ``hot_loop_vectorisation`` whichever way the kernel is first reached, so that the cache
+    never holds a copy built at LLVM's default width."""
+    if not kernel.signatures:
+        with hot_loop_vectorisation():
+            kernel(*zero_step_args())
+    return kernel
 
 
 class KernelArgs(NamedTuple):
@@ -189,11 +203,10 @@ def compile_kernel(resolved: ResolvedScene, batched: bool = False) -> float:
 
     ``batched`` asks for the thesis scheme's many-fibre variant."""
     tic = time.perf_counter()
-    with hot_loop_vectorisation():
-        if uses_lanes(resolved):
-            _thesis_kernel(resolved, batched)(*_lane_args([resolved]), 0)
-        else:
-            _advance_kernel(resolved)(*_kernel_args(resolved), 0, 0.0)
+    if uses_lanes(resolved):
+        _thesis_kernel(resolved, batched)
+    else:
+        _advance_kernel(resolved)
     return time.perf_counter() - tic
 
 
