@@ -91,10 +91,12 @@ def hot_loop_vectorisation(width: int = HOT_LOOP_VECTOR_WIDTH) -> Iterator[None]
     with tempfile.TemporaryFile() as captured:
         os.dup2(captured.fileno(), 2)
         llvm.set_option("fibrerun", f"-force-vector-width={width}")
+        llvm.set_option("fibrerun", "-hoist-runtime-checks=false")
         try:
             yield
         finally:
             llvm.set_option("fibrerun", "-force-vector-width=0")
+            llvm.set_option("fibrerun", "-hoist-runtime-checks=true")
             sys.stderr.flush()
             os.dup2(saved, 2)
             os.close(saved)

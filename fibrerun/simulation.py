@@ -286,9 +286,21 @@ class LaneArgs(NamedTuple):
 
 
 def _interleave(arrays: list[np.ndarray]) -> np.ndarray:
-    """Per-fibre arrays (..., L) to one lane-minor array (..., L B)."""
+    """Per-fibre arrays (..., L) to one lane-minor array (..., L B), cache-line aligned."""
     stacked = np.stack(arrays, axis=-1)
-    return np.ascontiguousarray(stacked.reshape(*stacked.shape[:-2], -1))
+    return _aligned(stacked.reshape(*stacked.shape[:-2], -1))
+
+
+def _aligned(array: np.ndarray) -> np.ndarray:
+    """A C-contiguous copy of ``array`` that starts on a 64-byte cache line. With B a multiple
+    of 8, every row and every lane-shifted view then starts on one too, so no vector load
+    of the batched kernel straddles two lines (malloc aligns to 16 bytes only, which made
+    the batch's speed differ from one process to the next by up to 25 %)."""
+    buffer = np.empty(array.nbytes + 64, dtype=np.uint8)
+    start = -buffer.ctypes.data % 64
+    out = buffer[start:start + array.nbytes].view(array.dtype).reshape(array.shape)
+    out[...] = array
+    return out
 
 
 def _lane_args(resolveds: list[ResolvedScene]) -> LaneArgs:
@@ -317,7 +329,8 @@ def _lane_args(resolveds: list[ResolvedScene]) -> LaneArgs:
     return LaneArgs(
         _interleave([a.state for a in singles]), _interleave(coef), _interleave([a.ks for a in singles]),
         _interleave([a.kb for a in singles]), _interleave([a.alpha for a in singles]),
-        _interleave([a.npi for a in singles]), np.zeros((N_WORK, (n + 1) * len(resolveds))), singles[0].consts,
+        _interleave([a.npi for a in singles]), _aligned(np.zeros((N_WORK, (n + 1) * len(resolveds)))),
+        singles[0].consts,
         np.stack(lane), ends, np.ascontiguousarray(compass), np.stack([a.counters for a in singles]),
         np.stack([padded(a.crossing_t) for a in singles]), np.stack([padded(a.crossing_defl) for a in singles]),
         np.stack([a.extremes for a in singles]), np.stack([a.failure for a in singles]),
