@@ -33,18 +33,23 @@ def tracked_bond_angle(dx, dy, previous, turns, pi):
 
 
 @inlined_kernel
-def angular_correction(xl, xr, yl, yr, tl, tr, alpha, npi, tg, kg, w, tgl, tgr, dt, pi):
-    """The listing's correction: per bond (aligned arrays ``xl`` .. ``kg``) the torque ``tg``
-    with gain ``kg = k_b1 / C_rot``; then per element ``w -= (t^g before + t^g after) dt``
-    (``tgl``, ``tgr``: views of the same padded torques, aligned with ``w``).
+def correction_torques(xl, xr, yl, yr, tl, tr, alpha, npi, tg, kg, pi):
+    """The listing's correction torque of each bond (aligned arrays): ``tg = kg (theta_r +
+    theta_l - 2 alpha)`` with gain ``kg = k_b1 / C_rot`` (Eq. 2.26), alpha tracked as above.
+    Element i then spins down by ``(t^g before + t^g after) dt`` (``correction_spin``).
 
     Uses the positions and angles at the start of the step, as the listing.
     """
     for j in range(xl.size):
         alpha[j], npi[j] = tracked_bond_angle(xr[j] - xl[j], yr[j] - yl[j], alpha[j], npi[j], pi)
         tg[j] = kg[j] * (tr[j] + tl[j] - 2.0 * alpha[j])
-    for i in range(w.size):
-        w[i] -= (tgl[i] + tgr[i]) * dt
+
+
+@inlined_kernel
+def correction_spin(tgl, tgr, dt):
+    """The change of one element's w from the correction torques of the bonds before and
+    after it: ``w -= (t^g_l + t^g_r) dt``."""
+    return (tgl + tgr) * dt
 
 
 @kernel

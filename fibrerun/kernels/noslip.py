@@ -35,13 +35,11 @@ def noslip_system(ul, ur, vl, vr, wl, wr, nxp, nxb, nyp, nyb, inv_ctr, inv_crot,
 
 
 @inlined_kernel
-def apply_tangential_impulse(u, v, w, nxl, nxr, nyl, nyr, fl, fr, inv_ctr, inv_crot):
-    """Add the velocities due to the contact impulses of the bonds before (``fl``) and
-    after (``fr``) each element (aligned arrays; zero beyond the ends)."""
-    for i in range(u.size):
-        u[i] += (nyr[i] * fr[i] - nyl[i] * fl[i]) * inv_ctr[i]
-        v[i] -= (nxr[i] * fr[i] - nxl[i] * fl[i]) * inv_ctr[i]
-        w[i] -= (fr[i] + fl[i]) * inv_crot[i]
+def tangential_impulse(nxl, nxr, nyl, nyr, fl, fr, inv_ctr, inv_crot):
+    """The velocity changes (du, -dv, -dw) of one element from the contact impulses ``fl``,
+    ``fr`` of the bonds before and after it (normals ``n*l``, ``n*r``; zero beyond the ends):
+    ``u += du``, ``v -= dv``, ``w -= dw``. Scalars, or NumPy arrays element by element."""
+    return (nyr * fr - nyl * fl) * inv_ctr, (nxr * fr - nxl * fl) * inv_ctr, (fr + fl) * inv_crot
 
 
 @kernel

@@ -31,11 +31,11 @@ import functools
 import numpy as np
 
 from fibrerun._jit import kernel
-from fibrerun.kernels.correction import angular_correction
+from fibrerun.kernels.correction import correction_spin, correction_torques
 from fibrerun.kernels.forces import bond_forces, explicit_velocity_update
 from fibrerun.kernels.geometry import chord_deflection
 from fibrerun.kernels.guard import check_and_record
-from fibrerun.kernels.noslip import apply_tangential_impulse, noslip_system
+from fibrerun.kernels.noslip import noslip_system, tangential_impulse
 from fibrerun.kernels.orientation import boundary_direction, track_quarters, unwrapped_orientation
 from fibrerun.kernels.stepping import DIVERGED, RUNNING, STOPPED
 from fibrerun.kernels.tridiagonal import solve_exact, solve_listing
@@ -136,10 +136,19 @@ def make_thesis_advance(drag: bool, stretching: bool, bending: bool, no_slip: bo
                     solve_listing(sub, diag, sup, rhs, lanes)
                 else:
                     solve_exact(sub, diag, sup, rhs, lanes)
-                apply_tangential_impulse(u, v, w, nxl, nxr, nyl, nyr, ftl, ftr, inv_ctr, inv_crot)
             if correction:
-                angular_correction(xl, xr, yl, yr, tl, tr, alphab, npib, tgb, kgb, w, tgl, tgr, c.dt, c.pi)
+                correction_torques(xl, xr, yl, yr, tl, tr, alphab, npib, tgb, kgb, c.pi)
+            # per element, in one pass: the no-slip impulse, the correction's spin, then the
+            # trapezoidal positions
             for i in range(size):
+                if no_slip:
+                    du, dv, dw = tangential_impulse(nxl[i], nxr[i], nyl[i], nyr[i], ftl[i], ftr[i], inv_ctr[i],
+                                                    inv_crot[i])
+                    u[i] += du
+                    v[i] -= dv
+                    w[i] -= dw
+                if correction:
+                    w[i] -= correction_spin(tgl[i], tgr[i], c.dt)
                 x[i] += (u0[i] + u[i]) * half_dt
                 y[i] += (v0[i] + v[i]) * half_dt
                 theta[i] += (w0[i] + w[i]) * half_dt

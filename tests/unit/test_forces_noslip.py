@@ -7,7 +7,7 @@ from hypothesis import strategies as st
 
 from fibrerun.kernels.forces import bond_forces, explicit_velocity_update
 from fibrerun.kernels.geometry import bond_frames
-from fibrerun.kernels.noslip import apply_tangential_impulse, noslip_residual, noslip_system
+from fibrerun.kernels.noslip import noslip_residual, noslip_system, tangential_impulse
 from fibrerun.kernels.tridiagonal import solve_exact
 
 C_TR, C_ROT = 0.63, 1.1
@@ -111,8 +111,12 @@ def solve_noslip(x, y, u, v, w):
     return nx, ny, ft
 
 
-def impulse(u, v, w, nx, ny, ft, fn=apply_tangential_impulse):
-    fn(u, v, w, *sides(nx), *sides(ny), *sides(ft), np.full(u.size, 1 / C_TR), np.full(u.size, 1 / C_ROT))
+def impulse(u, v, w, nx, ny, ft, fn=tangential_impulse):
+    """The thesis step's impulse, element by element, applied to u, v, w in place."""
+    du, dv, dw = fn(*sides(nx), *sides(ny), *sides(ft), np.full(u.size, 1 / C_TR), np.full(u.size, 1 / C_ROT))
+    u += du
+    v -= dv
+    w -= dw
 
 
 @settings(max_examples=40, deadline=None)
@@ -168,7 +172,7 @@ def test_kernels_agree_with_py_func():
     x, y, theta, u, v, w = random_chain(rng, 7)
     nx, ny, ft = solve_noslip(x, y, u.copy(), v.copy(), w.copy())
     pairs = []
-    for fn in (apply_tangential_impulse, apply_tangential_impulse.py_func):
+    for fn in (tangential_impulse, tangential_impulse.py_func):
         uu, vv, ww = u.copy(), v.copy(), w.copy()
         impulse(uu, vv, ww, nx, ny, ft, fn)
         pairs.append((uu, vv, ww))

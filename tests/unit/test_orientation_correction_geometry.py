@@ -7,7 +7,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from fibrerun.kernels.correction import angular_correction, bond_angle_branch
+from fibrerun.kernels.correction import bond_angle_branch, correction_torques
 from fibrerun.kernels.geometry import bond_strain_extremes, chord_deflection, flow_profile, max_relative_speed
 from fibrerun.kernels.orientation import track_quarters, unwrapped_orientation
 
@@ -62,12 +62,12 @@ def test_alpha_follows_a_clockwise_turn_continuously():
     x, y = straight(0.0, n)
     alpha, npi = np.zeros(n + 1), np.zeros(n + 1, dtype=np.int64)
     bond_angle_branch(x, y, alpha, npi, math.pi)
-    tg, w = np.zeros(n + 1), np.zeros(n)
+    tg = np.zeros(n + 1)
     for phi in np.arange(0.5, 721.0, 0.5):
         x, y = straight(phi, n)
         theta = np.full(n, -math.radians(phi))  # rolling without slip
-        angular_correction(x[:-1], x[1:], y[:-1], y[1:], theta[:-1], theta[1:], alpha[1:n], npi[1:n], tg[1:n],
-                               np.ones(n - 1), w, tg[:n], tg[1:], 1.0, math.pi)
+        correction_torques(x[:-1], x[1:], y[:-1], y[1:], theta[:-1], theta[1:], alpha[1:n], npi[1:n], tg[1:n],
+                           np.ones(n - 1), math.pi)
         np.testing.assert_allclose(alpha[1:n], -math.radians(phi), atol=1e-9)
         np.testing.assert_allclose(tg[1:n], 0.0, atol=1e-8)  # no torque when Eq. 2.25 holds
     assert np.all(npi[1:n] == 4)  # two turns = four passages through the vertical
