@@ -27,6 +27,7 @@ import hashlib
 import os
 import sys
 import tempfile
+import threading
 from collections.abc import Iterator
 from pathlib import Path
 
@@ -70,37 +71,49 @@ def inlined_kernel(fn):
     return njit(inline="always", **JIT_OPTIONS)(fn)
 
 
+# One compilation at a time changes LLVM's options and file descriptor 2 (threads of one process).
+_COMPILING = threading.RLock()
+
 
 @contextlib.contextmanager
 def hot_loop_vectorisation(width: int = HOT_LOOP_VECTOR_WIDTH) -> Iterator[None]:
     """Compile the kernels first called inside this block with LLVM's loop vectoriser fixed
-    at ``width`` doubles a vector.
+    at ``width`` doubles a vector, and its overlap checks kept at each loop.
 
     Left to its cost model, LLVM guards each vector loop of a step with a runtime check that
     its arrays do not overlap (they are views of one state array) and takes the vector path
     only above about 20 iterations, so a 10-element fibre ran every loop scalar; a fixed
     width drops that threshold (thesis step at N = 10: 156 -> 112 ns; at N = 60: 561 -> 500).
+    LLVM also hoists those checks out of an enclosing loop, widened to all its iterations:
+    for the tridiagonal sweep that walks up the rows of a batch the widened ranges always
+    overlap, and that half of the solve ran scalar (``-hoist-runtime-checks=false``).
     Element-wise IEEE arithmetic gives the same bits in vector and scalar form, so results do
-    not change. The option is global to LLVM, so it is set only while compiling and restored
-    after. With it LLVM reports every loop it cannot vectorise ("remark: ... loop not
-    vectorized", on stderr): those lines are dropped, anything else written to stderr meanwhile
-    is passed on.
+    not change (tested). The options are global to LLVM, so they are set only while compiling
+    and restored after. With a fixed width LLVM reports every loop it cannot vectorise
+    ("remark: ... loop not vectorized", on stderr): those lines are dropped, anything else
+    written to stderr meanwhile is passed on.
     """
-    sys.stderr.flush()
-    saved = os.dup(2)
-    with tempfile.TemporaryFile() as captured:
-        os.dup2(captured.fileno(), 2)
-        llvm.set_option("fibrerun", f"-force-vector-width={width}")
-        llvm.set_option("fibrerun", "-hoist-runtime-checks=false")
+    with _COMPILING:
+        sys.stderr.flush()
         try:
-            yield
-        finally:
-            llvm.set_option("fibrerun", "-force-vector-width=0")
-            llvm.set_option("fibrerun", "-hoist-runtime-checks=true")
-            sys.stderr.flush()
-            os.dup2(saved, 2)
-            os.close(saved)
-            captured.seek(0)
-            passed_on = [line for line in captured.read().decode(errors="replace").splitlines(keepends=True)
-                         if "loop not vectorized" not in line]
-            sys.stderr.write("".join(passed_on))
+            saved = os.dup(2)
+        except OSError:  # no stderr to filter
+            saved = None
+        with tempfile.TemporaryFile() as captured:
+            if saved is not None:
+                os.dup2(captured.fileno(), 2)
+            llvm.set_option("fibrerun", f"-force-vector-width={width}")
+            llvm.set_option("fibrerun", "-hoist-runtime-checks=false")
+            try:
+                yield
+            finally:
+                llvm.set_option("fibrerun", "-force-vector-width=0")
+                llvm.set_option("fibrerun", "-hoist-runtime-checks=true")
+                if saved is not None:
+                    sys.stderr.flush()
+                    os.dup2(saved, 2)
+                    os.close(saved)
+                    captured.seek(0)
+                    passed_on = [line for line in captured.read().decode(errors="replace").splitlines(keepends=True)
+                                 if "loop not vectorized" not in line]
+                    sys.stderr.write("".join(passed_on))
