@@ -36,9 +36,9 @@ def noslip_system(ul, ur, vl, vr, wl, wr, nxp, nxb, nyp, nyb, inv_ctr, inv_crot,
 
 @inlined_kernel
 def tangential_impulse(nxl, nxr, nyl, nyr, fl, fr, inv_ctr, inv_crot):
-    """The velocity changes (du, -dv, -dw) of one element from the contact impulses ``fl``,
-    ``fr`` of the bonds before and after it (normals ``n*l``, ``n*r``; zero beyond the ends):
-    ``u += du``, ``v -= dv``, ``w -= dw``. Scalars, or NumPy arrays element by element."""
+    """What the contact impulses ``fl``, ``fr`` of the bonds before and after an element
+    (normals ``n*l``, ``n*r``; zero beyond the ends) do to its velocity: returns (du, dv, dw)
+    for ``u += du``, ``v -= dv``, ``w -= dw``. Scalars, or NumPy arrays element by element."""
     return (nyr * fr - nyl * fl) * inv_ctr, (nxr * fr - nxl * fl) * inv_ctr, (fr + fl) * inv_crot
 
 
