@@ -170,7 +170,7 @@ def kernel_representatives(groups: list[list[Job]]) -> list[tuple[dict, bool]]:
             scene = job.resolved.scene
             batched = len(group) > 1 and lane_key(job.resolved) is not None
             key = (frozenset(scene.effects), scene.integrator.scheme, scene.integrator.tridiagonal, job.resolved.rigid,
-                   batched)
+                   job.resolved.adaptive, batched)
             seen.setdefault(key, (scene.model_dump(mode="json"), batched))
     return list(seen.values())
 

@@ -102,3 +102,21 @@ def test_batches_respect_the_width_and_keep_every_worker_busy(jobs, workers, sin
     tasks = spread(lanes + [[_Job(100.0)] for _ in range(singles)], workers)
     assert sorted(j.cost for g in tasks for j in g) == sorted(costs + [100.0] * singles)
     assert len(tasks) >= min(workers, jobs + singles)
+
+
+def test_every_distinct_kernel_gets_warmed():
+    """One representative per compiled kernel: fixed-step and adaptive li-euler differ, as
+    do a lone and a batched thesis-scheme fibre."""
+    from fibrerun.campaigns.execute import kernel_representatives
+    from fibrerun.campaigns.spec import Job
+
+    def job(scene):
+        resolved = load_scene(scene)
+        return Job(id=resolved.hash, trial="t", params={}, resolved=resolved)
+
+    fixed = job(merged(SHORT, integrator={"scheme": "li-euler", "dt": 0.01}))
+    adaptive = job(merged(SHORT, integrator={"scheme": "li-euler", "dt": None, "adaptive": {"tol": 1e-5}}))
+    lone, pair = job(SHORT), [job(DIFFERENT[1]), job(DIFFERENT[2])]
+    representatives = kernel_representatives([[fixed], [adaptive], [lone], pair])
+    assert len(representatives) == 4
+    assert sorted(batched for _, batched in representatives) == [False, False, False, True]
