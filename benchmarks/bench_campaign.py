@@ -3,10 +3,10 @@
 Measured in one run: the jobs' own compute (in-process, serially, one ``run_scene`` each),
 then campaigns of 200 and 400 such jobs on a LocalCluster of 1 and of 2 worker processes
 (the embedded cluster of ``fibrerun campaign``, its start-up included): as by default (the
-jobs, one N and dt, advanced 16 at a time by the batched kernel), with fibres not batched
+jobs, one N and dt, 16 to a task, advanced in blocks of 8 by the block kernel), with fibres not batched
 but short jobs grouped into tasks (``--max-lanes 1``), and one job per task. The difference
 between the two sizes gives the per-job cost free of the fixed cost of a campaign (cluster
-start-up, kernels loaded on the workers); an efficiency above 1 is the batched kernel's.
+start-up, kernels loaded on the workers); an efficiency above 1 is the block kernel's.
 
     python benchmarks/bench_campaign.py [--jobs 200]
 """
@@ -36,7 +36,7 @@ def main() -> None:
     args = parser.parse_args()
 
     from fibrerun.campaigns import ResultStore, load_campaign, run_campaign
-    from fibrerun.simulation import run_scene, run_scenes
+    from fibrerun.simulation import BLOCK_MIN, run_scene, run_scenes
 
     with tempfile.TemporaryDirectory() as tmp:
         campaigns = {}
@@ -46,7 +46,7 @@ def main() -> None:
             campaigns[n_jobs] = load_campaign(path)
         small, large = campaigns[args.jobs], campaigns[2 * args.jobs]
         run_scene(small.jobs[0].resolved)  # compile or load both kernels (one fibre, a batch) before timing
-        run_scenes([small.jobs[0].resolved, small.jobs[1].resolved])
+        run_scenes([job.resolved for job in small.jobs[:BLOCK_MIN]])
         tic = time.perf_counter()
         for job in small.jobs:
             run_scene(job.resolved)
@@ -54,7 +54,7 @@ def main() -> None:
         print(f"# {args.jobs} jobs, N = 10, 80 000 steps each; in-process serial: {1e3 * per_job:.1f} ms per job")
         print(f"{'workers':>7} {'tasks':>22} {f'wall {args.jobs} s':>10} {f'wall {2 * args.jobs} s':>10} "
               f"{'fixed s':>8} {'ms/job':>7} {'overhead ms/job':>16} {'efficiency':>10}")
-        for batch_cost, max_lanes, label in ((2.0e7, None, "16 fibres a kernel"), (2.0e7, 1, "short jobs grouped"),
+        for batch_cost, max_lanes, label in ((2.0e7, None, "16 fibres a task"), (2.0e7, 1, "short jobs grouped"),
                                              (1.0, 1, "one job a task")):
             marginal = {}
             for workers in (1, 2):

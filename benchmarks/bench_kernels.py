@@ -4,8 +4,9 @@ of the listing (gfortran -O3 -march=native), measured side by side in one run.
 
 One fibre: fibrerun's ``run_scene`` against the listing, ns per step (issue target: ratio
 at most 0.5). A batch: ``run_scenes`` of ``--lanes`` fibres of the same N and dt (k_el
-differing by 1 % each, as a sweep would), ns per element-step against the listing's ns per
-element-step of one fibre (target: at most 0.25), all on one core.
+differing by 1 % each, as a sweep would; 16 run as two blocks of 8 in the block kernel), ns
+per element-step against the listing's ns per element-step of one fibre (target: at most
+0.25), all on one core.
 
 Compile time is measured apart: cold (a fresh Numba cache, in a subprocess). Run times
 exclude it. Repeats are interleaved (ours, baseline, ours, ...) and medians are reported.
@@ -53,10 +54,10 @@ def ours(n, k_el, dt, corr, steps):
 def ours_batched(n, k_el, dt, corr, steps, lanes):
     """ns per element-step of ``lanes`` fibres advanced together."""
     from fibrerun import load_scene
-    from fibrerun.simulation import run_scenes
+    from fibrerun.simulation import lane_blocks, run_scenes
 
     out = run_scenes([load_scene(scene(n, k_el * (1 - 0.01 * b), dt, corr, steps * dt)) for b in range(lanes)])
-    assert all(r.summary["lanes"] == lanes for r in out)
+    assert sorted(r.summary["lanes"] for r in out) == sorted(size for size in lane_blocks(lanes) for _ in range(size))
     return 1e9 * sum(r.summary["wall_s"] for r in out) / sum(r.summary["element_steps"] for r in out)
 
 
@@ -92,6 +93,8 @@ def main() -> None:
     parser.add_argument("--element-steps", type=float, default=3e7, help="work per timed run")
     parser.add_argument("--lanes", type=int, default=16, help="fibres in the batched runs")
     args = parser.parse_args()
+    from fibrerun.kernels.thesis import LANE_BLOCK
+
     exe = build_listing()
     print(f"# {os.uname().nodename}: {os.cpu_count()} cores; baseline: "
           + (f"gfortran -O3 -march=native {LISTING_SOURCE.name}" if exe else "not available (no gfortran or ../shared)"))
@@ -115,7 +118,7 @@ def main() -> None:
         print(f"{label:<12} {compile_s:>14.2f} {m:>9.1f} {t:>15.1f} {m / t:>6.2f} {bt:>20.2f} {t / n:>20.2f} "
               f"{bt / (t / n):>6.2f}")
     print(f"ratios: fibrerun / listing (lower is faster), medians of {args.repeats}; batched = {args.lanes} fibres "
-          f"in one kernel call, per element-step, on one core")
+          f"in blocks of {LANE_BLOCK} (fibrerun.simulation.lane_blocks), per element-step, on one core")
 
 
 if __name__ == "__main__":

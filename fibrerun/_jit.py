@@ -71,12 +71,16 @@ def inlined_kernel(fn):
     return njit(inline="always", **JIT_OPTIONS)(fn)
 
 
+# LLVM's own limit on the copies a loop of known trip count is fully unrolled into: none.
+_NO_UNROLL_LIMIT = 2**32 - 1
+
 # One compilation at a time changes LLVM's options and file descriptor 2 (threads of one process).
 _COMPILING = threading.RLock()
 
 
 @contextlib.contextmanager
-def hot_loop_vectorisation(width: int = HOT_LOOP_VECTOR_WIDTH) -> Iterator[None]:
+def hot_loop_vectorisation(width: int = HOT_LOOP_VECTOR_WIDTH,
+                           max_full_unroll: int | None = None) -> Iterator[None]:
     """Compile the kernels first called inside this block with LLVM's loop vectoriser fixed
     at ``width`` doubles a vector, and its overlap checks kept at each loop.
 
@@ -87,6 +91,9 @@ def hot_loop_vectorisation(width: int = HOT_LOOP_VECTOR_WIDTH) -> Iterator[None]
     LLVM also hoists those checks out of an enclosing loop, widened to all its iterations:
     for the tridiagonal sweep that walks up the rows of a batch the widened ranges always
     overlap, and that half of the solve ran scalar (``-hoist-runtime-checks=false``).
+    ``max_full_unroll`` caps the copies LLVM fully unrolls a loop of known trip count into:
+    a block kernel's loops across its 8 fibres were unrolled into scalar code before the
+    vectoriser saw them (``LANE_BLOCK - 1`` keeps them loops, one vector each).
     Element-wise IEEE arithmetic gives the same bits in vector and scalar form, so results do
     not change (tested). The options are global to LLVM, so they are set only while compiling
     and restored after. With a fixed width LLVM reports every loop it cannot vectorise
@@ -104,11 +111,14 @@ def hot_loop_vectorisation(width: int = HOT_LOOP_VECTOR_WIDTH) -> Iterator[None]
                 os.dup2(captured.fileno(), 2)
             llvm.set_option("fibrerun", f"-force-vector-width={width}")
             llvm.set_option("fibrerun", "-hoist-runtime-checks=false")
+            if max_full_unroll is not None:
+                llvm.set_option("fibrerun", f"-unroll-full-max-count={max_full_unroll}")
             try:
                 yield
             finally:
                 llvm.set_option("fibrerun", "-force-vector-width=0")
                 llvm.set_option("fibrerun", "-hoist-runtime-checks=true")
+                llvm.set_option("fibrerun", f"-unroll-full-max-count={_NO_UNROLL_LIMIT}")
                 if saved is not None:
                     sys.stderr.flush()
                     os.dup2(saved, 2)

@@ -17,7 +17,7 @@ import pandas as pd
 import pyarrow as pa
 
 from fibrerun import __version__
-from fibrerun._jit import hot_loop_vectorisation
+from fibrerun._jit import HOT_LOOP_VECTOR_WIDTH, hot_loop_vectorisation
 from fibrerun.kernels.guard import (
     BOND_STRAIN,
     DEFLECTION_MAX,
@@ -32,15 +32,20 @@ from fibrerun.kernels.orientation import boundary_direction
 from fibrerun.kernels.rigid import make_rigid_advance
 from fibrerun.kernels.stepping import DIVERGED, RUNNING, STOPPED, StepConstants
 from fibrerun.kernels.thesis import (
+    BOND_ROW,
+    COEF_ROW,
     DT_CROT,
     DT_CTR,
     INV_CROT,
     INV_CTR,
     KG,
+    LANE_BLOCK,
     N_COEF,
     N_LANE,
+    N_ROWS,
     N_STATE,
     N_WORK,
+    STATE_ROW,
     STOP_ANGLE,
     STOP_QUARTERS,
     T_SETTLED,
@@ -58,7 +63,13 @@ CHUNK_T = 1.0
 """t* advanced per kernel call when no frames are recorded (keeps Ctrl-C responsive)."""
 
 MAX_LANES = 16
-"""Most fibres advanced together by the thesis scheme's batched kernel."""
+"""Most fibres of one lane key that ``run_scenes`` takes at a time (a campaign task's batch):
+two blocks of ``LANE_BLOCK``."""
+
+BLOCK_MIN = 3
+"""Fewest fibres worth a block. The block kernel steps all ``LANE_BLOCK`` lanes, so a block
+of k fibres costs 8/k of a full one per fibre: against k lone runs, a block of 3 takes 0.8
+of the time at N = 10 and 1.3 at N = 60 (a block of 4: 0.6 and 1.0)."""
 
 
 class NumericalInstability(RuntimeError):
@@ -146,11 +157,25 @@ def lane_key(resolved: ResolvedScene) -> tuple | None:
 
 
 def _thesis_kernel(resolved: ResolvedScene, batched: bool):
-    """The thesis scheme's kernel for the scene's effects, compiled (see ``_compiled``)."""
+    """The thesis scheme's kernel for the scene's effects, compiled (see ``_compiled``): for
+    one fibre, or (``batched``) for a block of ``LANE_BLOCK`` fibres of its N, at the vector
+    width of ``block_vector_width``."""
     e = resolved.effects
     kernel = make_thesis_advance("drag" in e, "stretching" in e, "bending" in e, "no_slip" in e,
-                                 "angular_correction" in e, resolved.scene.integrator.tridiagonal == "listing", batched)
-    return _compiled(kernel, lambda: (*_lane_args([resolved]), 0))
+                                 "angular_correction" in e, resolved.scene.integrator.tridiagonal == "listing",
+                                 resolved.elements if batched else 0)
+    if not batched:
+        return _compiled(kernel, lambda: (*_lane_args([resolved], 1), 0))
+    return _compiled(kernel, lambda: (*_lane_args([resolved], LANE_BLOCK), 0), block_vector_width(resolved),
+                     LANE_BLOCK - 1)
+
+
+def block_vector_width(resolved: ResolvedScene) -> int:
+    """Doubles per vector in a block kernel: one vector across the block's ``LANE_BLOCK``
+    fibres (batch at N = 60: 4.8 -> 4.1 ns per element-step against 4 doubles), except with
+    the angular correction, whose bond loop calls ``atan`` lane by lane and runs faster at the
+    common width (10.4 against 12.7)."""
+    return HOT_LOOP_VECTOR_WIDTH if "angular_correction" in resolved.effects else LANE_BLOCK
 
 
 def _advance_kernel(resolved: ResolvedScene):
@@ -168,12 +193,12 @@ def _advance_kernel(resolved: ResolvedScene):
     return _compiled(kernel, lambda: (*_kernel_args(resolved), 0, 0.0))
 
 
-def _compiled(kernel, zero_step_args):
+def _compiled(kernel, zero_step_args, width: int = HOT_LOOP_VECTOR_WIDTH, max_full_unroll: int | None = None):
     """``kernel`` compiled (or loaded from the disk cache) by a call that takes no step, inside
-    ``hot_loop_vectorisation`` whichever way the kernel is first reached, so that the cache
-    never holds a copy built at LLVM's default width."""
+    ``hot_loop_vectorisation(width, max_full_unroll)`` whichever way the kernel is first
+    reached, so that the cache never holds a copy built with LLVM's defaults."""
     if not kernel.signatures:
-        with hot_loop_vectorisation():
+        with hot_loop_vectorisation(width, max_full_unroll):
             kernel(*zero_step_args())
     return kernel
 
@@ -201,7 +226,7 @@ class KernelArgs(NamedTuple):
 def compile_kernel(resolved: ResolvedScene, batched: bool = False) -> float:
     """Compile (or load from the disk cache) the scene's kernel; returns the seconds taken.
 
-    ``batched`` asks for the thesis scheme's many-fibre variant."""
+    ``batched`` asks for the thesis scheme's block kernel for the scene's N."""
     tic = time.perf_counter()
     if uses_lanes(resolved):
         _thesis_kernel(resolved, batched)
@@ -245,15 +270,9 @@ def _kernel_args(resolved: ResolvedScene) -> KernelArgs:
 
 class LaneArgs(NamedTuple):
     """The arguments of the thesis scheme's kernel but ``n_steps`` (see ``make_thesis_advance``):
-    B fibres lane-minor, per-fibre rows first axis B."""
+    B fibres lane-minor in the arena, per-fibre rows first axis B."""
 
-    state: np.ndarray
-    coef: np.ndarray
-    ks: np.ndarray
-    kb: np.ndarray
-    alpha: np.ndarray
-    npi: np.ndarray
-    work: np.ndarray
+    arena: np.ndarray
     consts: StepConstants
     lane: np.ndarray
     ends: np.ndarray
@@ -269,72 +288,74 @@ class LaneArgs(NamedTuple):
     def lanes(self) -> int:
         return self.status.size
 
+    @property
+    def rows(self) -> np.ndarray:
+        """The arena as its rows (N_ROWS, (N + 1) B), a view."""
+        return self.arena.reshape(N_ROWS, -1)
+
+    @property
+    def state(self) -> np.ndarray:
+        """The state rows (N_STATE, N B), a view into the arena."""
+        rows = self.rows
+        return rows[STATE_ROW:STATE_ROW + N_STATE, :rows.shape[1] - self.lanes]
+
     def fibre(self, array: np.ndarray, b: int) -> np.ndarray:
         """Fibre b's part of a lane-minor array (rows kept), as a contiguous copy."""
         return np.ascontiguousarray(array.reshape(*array.shape[:-1], -1, self.lanes)[..., b])
 
-    def keep(self, lanes: list[int]) -> LaneArgs:
-        """The arguments for the given fibres only, in that order."""
-        def pick(array):
-            return np.ascontiguousarray(array.reshape(*array.shape[:-1], -1, self.lanes)[..., lanes]).reshape(
-                *array.shape[:-1], -1)
-        per_element = (self.state, self.coef, self.ks, self.kb, self.alpha, self.npi, self.work)
-        per_fibre = (self.counters, self.crossing_t, self.crossing_defl, self.extremes, self.failure, self.status)
-        return LaneArgs(*(pick(a) for a in per_element), self.consts, np.ascontiguousarray(self.lane[lanes]),
-                        np.ascontiguousarray(self.ends[..., lanes]), np.ascontiguousarray(self.compass[:, lanes]),
-                        *(np.ascontiguousarray(a[lanes]) for a in per_fibre))
 
-
-def _interleave(arrays: list[np.ndarray]) -> np.ndarray:
-    """Per-fibre arrays (..., L) to one lane-minor array (..., L B), cache-line aligned."""
-    stacked = np.stack(arrays, axis=-1)
-    return _aligned(stacked.reshape(*stacked.shape[:-2], -1))
-
-
-def _aligned(array: np.ndarray) -> np.ndarray:
-    """A C-contiguous copy of ``array`` that starts on a 64-byte cache line. With B a multiple
-    of 8, every row and every lane-shifted view then starts on one too, so no vector load
-    of the batched kernel straddles two lines (malloc aligns to 16 bytes only, which made
+def _aligned_zeros(count: int) -> np.ndarray:
+    """``count`` zeroed float64 that start on a 64-byte cache line. With B a
+    multiple of 8, every row and every lane-shifted view then starts on one too, so no
+    vector load of a block straddles two lines (malloc aligns to 16 bytes only, which made
     the batch's speed differ from one process to the next by up to 25 %)."""
-    buffer = np.empty(array.nbytes + 64, dtype=np.uint8)
-    start = -buffer.ctypes.data % 64
-    out = buffer[start:start + array.nbytes].view(array.dtype).reshape(array.shape)
-    out[...] = array
-    return out
+    buffer = np.zeros(count + 8)
+    start = (-buffer.ctypes.data % 64) // 8
+    return buffer[start:start + count]
 
 
-def _lane_args(resolveds: list[ResolvedScene]) -> LaneArgs:
-    """Freshly allocated thesis-kernel arguments for fibres of one lane key, from their starts."""
+def _lane_args(resolveds: list[ResolvedScene], lanes: int = 1) -> LaneArgs:
+    """Freshly allocated thesis-kernel arguments for fibres of one lane key, from their
+    starts, in ``lanes`` lanes: those beyond the fibres carry a copy of the first fibre,
+    marked STOPPED, so that the kernel steps them but ignores them."""
     singles = [_kernel_args(r) for r in resolveds]
+    fibres = singles + [singles[0]] * (lanes - len(singles))
     n = resolveds[0].elements
-    coef, lane = [], []
-    for r, a in zip(resolveds, singles):
+    arena = _aligned_zeros(N_ROWS * (n + 1) * lanes)
+    rows = arena.reshape(N_ROWS, -1)
+
+    def interleave(first_row: int, rows_of_fibre: list[np.ndarray]) -> None:
+        count, length = rows_of_fibre[0].shape
+        rows[first_row:first_row + count, :length * lanes] = np.stack(rows_of_fibre, axis=-1).reshape(count, -1)
+
+    interleave(STATE_ROW, [a.state for a in fibres])
+    interleave(COEF_ROW, [_coefficients(a.consts, np.empty((N_COEF, n))) for a in fibres])
+    interleave(BOND_ROW, [np.stack([a.ks, a.kb, a.alpha, a.npi]) for a in fibres])
+    lane = np.empty((lanes, N_LANE))
+    for b, a in enumerate(fibres):
         c = a.consts
-        rows = np.empty((N_COEF, n))
-        rows[DT_CTR], rows[DT_CROT], rows[INV_CTR], rows[INV_CROT], rows[KG] = (
-            c.dt_ctr, c.dt_crot, c.inv_ctr, c.inv_crot, c.kg)
-        coef.append(rows)
-        row = np.empty(N_LANE)
-        row[T_SETTLED], row[STOP_ANGLE], row[STOP_QUARTERS] = c.t_settled, c.stop_angle, float(c.stop_quarters)
-        lane.append(row)
-    slots = max(a.crossing_t.size for a in singles)
-    ends = np.zeros((2, 2, len(resolveds)))
-    ends[0] = np.array([a.orient[:2] for a in singles]).T
-    quarters = [int(a.counters[1]) for a in singles]
+        lane[b, T_SETTLED], lane[b, STOP_ANGLE], lane[b, STOP_QUARTERS] = c.t_settled, c.stop_angle, c.stop_quarters
+    slots = max(a.crossing_t.size for a in fibres)
+    ends = np.zeros((2, 2, lanes))
+    ends[0] = np.array([a.orient[:2] for a in fibres]).T
+    quarters = [int(a.counters[1]) for a in fibres]
     compass = np.array([[*boundary_direction(q + 1), *boundary_direction(q)] for q in quarters]).T
+    status = np.zeros(lanes, dtype=np.int64)
+    status[len(singles):] = STOPPED
 
     def padded(array):
         return np.concatenate([array, np.full(slots - array.size, np.nan)])
 
     return LaneArgs(
-        _interleave([a.state for a in singles]), _interleave(coef), _interleave([a.ks for a in singles]),
-        _interleave([a.kb for a in singles]), _interleave([a.alpha for a in singles]),
-        _interleave([a.npi for a in singles]), _aligned(np.zeros((N_WORK, (n + 1) * len(resolveds)))),
-        singles[0].consts,
-        np.stack(lane), ends, np.ascontiguousarray(compass), np.stack([a.counters for a in singles]),
-        np.stack([padded(a.crossing_t) for a in singles]), np.stack([padded(a.crossing_defl) for a in singles]),
-        np.stack([a.extremes for a in singles]), np.stack([a.failure for a in singles]),
-        np.zeros(len(resolveds), dtype=np.int64))
+        arena, singles[0].consts, lane, ends, np.ascontiguousarray(compass), np.stack([a.counters for a in fibres]),
+        np.stack([padded(a.crossing_t) for a in fibres]), np.stack([padded(a.crossing_defl) for a in fibres]),
+        np.stack([a.extremes for a in fibres]), np.stack([a.failure for a in fibres]), status)
+
+
+def _coefficients(c: StepConstants, rows: np.ndarray) -> np.ndarray:
+    """The per-element coefficient rows of one fibre (``N_COEF``, N), filled from its constants."""
+    rows[DT_CTR], rows[DT_CROT], rows[INV_CTR], rows[INV_CROT], rows[KG] = c.dt_ctr, c.dt_crot, c.inv_ctr, c.inv_crot, c.kg
+    return rows
 
 
 def _warn_unstable(resolved: ResolvedScene) -> None:
@@ -343,13 +364,27 @@ def _warn_unstable(resolved: ResolvedScene) -> None:
                       f"(fibrerun.stability); expect a divergence", StabilityWarning, stacklevel=3)
 
 
+def lane_blocks(count: int, max_lanes: int = MAX_LANES) -> list[int]:
+    """How ``run_scenes`` splits ``count`` fibres of one lane key: the sizes of consecutive
+    blocks, as even as the width (``LANE_BLOCK``, or ``max_lanes`` if smaller) allows. A
+    block of fewer than ``BLOCK_MIN`` fibres (or of 1) runs each of its fibres alone."""
+    width = max(1, min(max_lanes, LANE_BLOCK))
+    size, extra = divmod(count, -(-count // width))
+    return [size + (k < extra) for k in range(-(-count // width))]
+
+
+def batched_block(size: int, max_lanes: int = MAX_LANES) -> bool:
+    """Whether a block of ``size`` fibres from ``lane_blocks`` runs in the block kernel."""
+    return size >= min(BLOCK_MIN, max_lanes) and size > 1
+
+
 def run_scenes(resolveds: list[ResolvedScene], max_lanes: int = MAX_LANES) -> list[RunResult]:
     """Simulate several scenes, batching those the thesis scheme can advance together.
 
-    Scenes with the same ``lane_key`` go through one batched kernel, up to ``max_lanes``
-    at a time (1: each alone); the others run one by one. Each result equals ``run_scene`` of its scene,
-    bit for bit; ``wall_s`` is then the fibre's share of its batch's time, and
-    ``lanes`` says how many fibres shared the kernel at the start.
+    Scenes with the same ``lane_key`` go through the block kernel, ``lane_blocks`` at a time
+    (``max_lanes`` 1: each alone); the others run one by one. Each result equals
+    ``run_scene`` of its scene, bit for bit; ``wall_s`` is then the fibre's share of its
+    block's time, and ``lanes`` says how many fibres shared the block.
     """
     results: list[RunResult | None] = [None] * len(resolveds)
     groups: dict[tuple, list[int]] = {}
@@ -360,22 +395,27 @@ def run_scenes(resolveds: list[ResolvedScene], max_lanes: int = MAX_LANES) -> li
         else:
             groups.setdefault(key, []).append(i)
     for members in groups.values():
-        for start in range(0, len(members), max_lanes):
-            chunk = members[start:start + max_lanes]
-            for i, result in zip(chunk, _run_lanes([resolveds[i] for i in chunk])):
-                results[i] = result
+        start = 0
+        for size in lane_blocks(len(members), max_lanes):
+            block = members[start:start + size]
+            start += size
+            runs = [block] if batched_block(size, max_lanes) else [[i] for i in block]
+            for run in runs:
+                for i, result in zip(run, _run_lanes([resolveds[i] for i in run])):
+                    results[i] = result
     return results
 
 
 def _run_lanes(resolveds: list[ResolvedScene]) -> list[RunResult]:
-    """The thesis scheme for fibres of one lane key, retiring each as it ends."""
+    """The thesis scheme for one fibre, or for a block of fibres of one lane key; a fibre
+    that ends stays in its lane, stepped but ignored, until the block's last one ends."""
     for r in resolveds:
         _warn_unstable(r)
     first = resolveds[0]
     batched = len(resolveds) > 1
     compile_s = compile_kernel(first, batched)
     advance = _thesis_kernel(first, batched)
-    args = _lane_args(resolveds)
+    args = _lane_args(resolveds, LANE_BLOCK if batched else 1)
     record = first.scene.record
     chunk = max(1, round(record.every / first.dt)) if record else max(1, round(CHUNK_T / first.dt))
     active = list(range(len(resolveds)))
@@ -385,27 +425,26 @@ def _run_lanes(resolveds: list[ResolvedScene]) -> list[RunResult]:
     results: list[RunResult | None] = [None] * len(resolveds)
     while active:
         step = int(args.counters[0, 0])
-        target = min(min(resolveds[i].total_steps for i in active), (step // chunk + 1) * chunk)
+        target = min(min(resolveds[b].total_steps for b in active), (step // chunk + 1) * chunk)
         tic = time.perf_counter()
         advance(*args, target - step)
         share = (time.perf_counter() - tic) / len(active)
         step = int(args.counters[0, 0])
-        ended = []
-        for b, i in enumerate(active):
-            wall[i] += share
+        running_on = []
+        for b in active:
+            wall[b] += share
             running = args.status[b] == RUNNING
-            if record and running and (step % chunk == 0 or step == resolveds[i].total_steps):
-                frames_t[i].append(step * first.dt)
-                frames[i].append(args.fibre(args.state[[X, Y, THETA]], b))
-            if not running or step >= resolveds[i].total_steps:
-                ended.append(b)
-                results[i] = _lane_result(resolveds[i], args, b, frames_t[i], frames[i], wall[i], compile_s,
-                                          len(resolveds))
-        if ended:
-            keep = [b for b in range(len(active)) if b not in ended]
-            active = [active[b] for b in keep]
-            if active:
-                args = args.keep(keep)
+            if record and running and (step % chunk == 0 or step == resolveds[b].total_steps):
+                frames_t[b].append(step * first.dt)
+                frames[b].append(args.fibre(args.state[[X, Y, THETA]], b))
+            if running and step < resolveds[b].total_steps:
+                running_on.append(b)
+                continue
+            results[b] = _lane_result(resolveds[b], args, b, frames_t[b], frames[b], wall[b], compile_s,
+                                      len(resolveds))
+            if running:  # reached its t_end: ignored from now on
+                args.status[b] = STOPPED
+        active = running_on
     return results
 
 

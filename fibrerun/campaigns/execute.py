@@ -19,6 +19,7 @@ from __future__ import annotations
 import datetime as dt
 import logging
 import sys
+from collections import Counter
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
@@ -161,16 +162,21 @@ def _split(ordered: list[Job], count: int) -> list[list[Job]]:
 
 
 def kernel_representatives(groups: list[list[Job]]) -> list[tuple[dict, bool]]:
-    """One (scene, batched) pair per distinct compiled kernel among the tasks."""
-    from fibrerun.simulation import lane_key
+    """One (scene, batched) pair per distinct compiled kernel among the tasks: ``batched``
+    where ``run_scenes`` will give a job's lane key a block (the block kernel is compiled
+    for its N)."""
+    from fibrerun.simulation import batched_block, lane_blocks, lane_key
 
     seen: dict[tuple, tuple[dict, bool]] = {}
     for group in groups:
+        sharing = Counter(lane_key(job.resolved) for job in group)
         for job in group:
             scene = job.resolved.scene
-            batched = len(group) > 1 and lane_key(job.resolved) is not None
+            key_of_lanes = lane_key(job.resolved)
+            batched = key_of_lanes is not None and any(batched_block(size)
+                                                       for size in lane_blocks(sharing[key_of_lanes]))
             key = (frozenset(scene.effects), scene.integrator.scheme, scene.integrator.tridiagonal, job.resolved.rigid,
-                   job.resolved.adaptive, batched)
+                   job.resolved.adaptive, job.resolved.elements if batched else None)
             seen.setdefault(key, (scene.model_dump(mode="json"), batched))
     return list(seen.values())
 

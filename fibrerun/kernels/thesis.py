@@ -18,10 +18,17 @@ recurrence is paid once for all B. Fibres may differ in everything but N, dt and
 effects (constants are per element); each gets exactly the operations of a lone run, so
 a fibre's numbers do not depend on its batch.
 
-``make_thesis_advance`` returns a kernel compiled for exactly the effects a scene calls
-for: the switches are closure constants, so Numba removes the code of an effect that is
-off, and the on-disk cache keeps one entry per combination. ``batched=False`` fixes B = 1
-at compile time (one fibre, no lane loops left).
+All per-element and per-bond rows live in one *arena*, ``(N_ROWS, (N + 1) B)``: the state,
+the coefficients, the bond constants and tracked angles, the work rows. ``make_thesis_advance``
+returns a kernel compiled for exactly the effects a scene calls for: the switches are
+closure constants, so Numba removes the code of an effect that is off, and the on-disk cache
+keeps one entry per combination. One fibre (``elements=0``, B = 1) takes any N. A *block*
+(``elements=N``) is ``LANE_BLOCK`` fibres of that N: with N and B compile-time constants
+every row of the arena sits at a constant offset from its start, so LLVM knows the distance
+between any two accesses, and the loops run vectorised without the overlap checks it must
+otherwise insert in front of each of them (with the width and unrolling that
+``fibrerun.simulation`` compiles blocks at, 16 fibres at N = 60: 5.6 -> 4.2 ns per element-step,
+``benchmarks/bench_kernels.py``).
 """
 
 from __future__ import annotations
@@ -30,7 +37,7 @@ import functools
 
 import numpy as np
 
-from fibrerun._jit import kernel
+from fibrerun._jit import inlined_kernel, kernel
 from fibrerun.kernels.correction import correction_spin, correction_torques
 from fibrerun.kernels.forces import bond_forces, explicit_velocity_update
 from fibrerun.kernels.geometry import chord_deflection
@@ -40,19 +47,35 @@ from fibrerun.kernels.orientation import boundary_direction, track_quarters, unw
 from fibrerun.kernels.stepping import DIVERGED, RUNNING, STOPPED
 from fibrerun.kernels.tridiagonal import solve_exact, solve_listing
 
-# Rows of the state array (6, N B).
+# Rows of the state (6, N B).
 X, Y, THETA, U, V, W = range(6)
 N_STATE = 6
+
+# Rows of the per-element coefficients (N_COEF, N B): dt/C_tr, dt/C_rot, 1/C_tr, 1/C_rot,
+# and the correction's gain k_b1/C_rot (Eq. 2.26).
+DT_CTR, DT_CROT, INV_CTR, INV_CROT, KG = range(5)
+N_COEF = 5
+
+# Rows of the per-bond constants and tracked angles (N_BOND, (N + 1) B), padded: k_s, k_b,
+# and the correction's alpha and half turns (App. F).
+KS, KB, ALPHA, NPI = range(4)
+N_BOND = 4
 
 # Rows of the work array (N_WORK, (N + 1) B): padded bond arrays, then solver and old-velocity rows
 # (LENGTH serves the implicit schemes).
 NX, NY, LENGTH, FX, FY, TB, FT, TG, SUB, DIAG, U0, V0, W0 = range(13)
 N_WORK = 13
 
-# Rows of the per-element coefficient array (N_COEF, N B): dt/C_tr, dt/C_rot, 1/C_tr, 1/C_rot,
-# and the correction's gain k_b1/C_rot (Eq. 2.26).
-DT_CTR, DT_CROT, INV_CTR, INV_CROT, KG = range(5)
-N_COEF = 5
+# The arena (N_ROWS, (N + 1) B): where each of the four kinds of row starts.
+STATE_ROW = 0
+COEF_ROW = STATE_ROW + N_STATE
+BOND_ROW = COEF_ROW + N_COEF
+WORK_ROW = BOND_ROW + N_BOND
+N_ROWS = WORK_ROW + N_WORK
+
+LANE_BLOCK = 8
+"""Fibres of a block: 8 doubles, one AVX-512 vector (two AVX2 ones), the vector width a block
+kernel is compiled for (``fibrerun.simulation.block_vector_width``)."""
 
 # Columns of the per-fibre array ``lane`` (B, N_LANE).
 T_SETTLED, STOP_ANGLE, STOP_QUARTERS = range(3)
@@ -62,44 +85,64 @@ N_LANE = 3
 NEXT_X, NEXT_Y, BACK_X, BACK_Y = range(4)
 
 
+@inlined_kernel
+def _arena_row(flat, row, width, n):
+    """The first ``n`` entries of arena row ``row`` (rows of ``width``), as a view."""
+    return flat[row * width:row * width + n]
+
+
 @functools.cache
 def make_thesis_advance(drag: bool, stretching: bool, bending: bool, no_slip: bool, correction: bool,
-                        listing_solver: bool, batched: bool = False):
-    """Compile the thesis-scheme advance kernel for one combination of effects.
+                        listing_solver: bool, elements: int = 0):
+    """Compile the thesis-scheme advance kernel for one combination of effects: for one fibre
+    of any N (``elements=0``), or for a block of ``LANE_BLOCK`` fibres of ``elements``
+    elements each.
 
-    ``advance(state, coef, ks, kb, alpha, npi, work, c, lane, ends, compass, counters,
-    crossing_t, crossing_defl, extremes, failure, status, n_steps)`` takes at most
-    ``n_steps`` steps of every fibre. Per fibre (lanes on the last axis): ``ends`` (2, 2, B),
-    the end-to-end vector after even and odd steps; ``compass`` (4, B), the quarter
-    boundaries around it. Per fibre (one row each): ``lane`` (end of the start-up transient,
-    stop angle, its quarter turns), ``counters`` (steps, quarter turns, ...), crossing times
-    and deflections, extremes, ``failure`` and ``status`` (RUNNING, STOPPED: phi reached
-    the stop angle, DIVERGED: the guard fired). The fibres' step counts are equal.
-    Returns RUNNING after ``n_steps``, or the step's largest code as soon as any fibre ends;
-    the caller retires ended fibres before calling again. ``ks``, ``kb``, ``alpha``,
-    ``npi`` are padded per-bond arrays.
+    ``advance(arena, c, lane, ends, compass, counters, crossing_t, crossing_defl, extremes,
+    failure, status, n_steps)`` takes at most ``n_steps`` steps of every fibre. ``arena``
+    holds the per-element and per-bond rows, (N_ROWS, (N + 1) B) flattened. Per fibre (lanes on the
+    last axis): ``ends`` (2, 2, B), the end-to-end vector after even and odd steps;
+    ``compass`` (4, B), the quarter boundaries around it. Per fibre (one row each): ``lane``
+    (end of the start-up transient, stop angle, its quarter turns), ``counters`` (steps,
+    quarter turns, ...), crossing times and deflections, extremes, ``failure`` and
+    ``status`` (RUNNING, STOPPED: phi reached the stop angle, DIVERGED: the guard fired).
+    The fibres' step counts are equal. A fibre whose status is not RUNNING is still
+    stepped (its lane is part of every vector) but otherwise ignored: that is how a block
+    carries fibres that ended, and fills lanes it has no fibre for. Returns RUNNING after
+    ``n_steps``, or the step's largest code as soon as a running fibre ends.
     """
+    block = elements > 0
+    lanes = LANE_BLOCK if block else 1
+    block_width = (elements + 1) * LANE_BLOCK
 
     @kernel
-    def advance(state, coef, ks, kb, alpha, npi, work, c, lane, ends, compass, counters, crossing_t, crossing_defl,
-                extremes, failure, status, n_steps):
-        lanes = status.size if batched else 1
-        x = state[X]
-        y = state[Y]
-        theta = state[THETA]
-        u = state[U]
-        v = state[V]
-        w = state[W]
-        size = x.size  # N B element entries; bonds are entries lanes .. size - 1 of padded arrays
+    def advance(arena, c, lane, ends, compass, counters, crossing_t, crossing_defl, extremes, failure, status,
+                n_steps):
+        width = block_width if block else arena.shape[0] // N_ROWS  # (N + 1) B
+        if block and (arena.shape[0] != N_ROWS * block_width or status.size != lanes):
+            # also tells LLVM the arena's length, from which it derives every row's offset
+            raise ValueError("the arena is not the shape this block kernel was compiled for")
+        flat = arena
+        size = width - lanes  # N B element entries; bonds are entries lanes .. size - 1 of padded rows
         m = size - lanes
         last = size - lanes
-        nx = work[NX]
-        ny = work[NY]
-        fx = work[FX]
-        fy = work[FY]
-        tb = work[TB]
-        ft = work[FT]
-        tg = work[TG]
+        x = _arena_row(flat, STATE_ROW + X, width, size)
+        y = _arena_row(flat, STATE_ROW + Y, width, size)
+        theta = _arena_row(flat, STATE_ROW + THETA, width, size)
+        u = _arena_row(flat, STATE_ROW + U, width, size)
+        v = _arena_row(flat, STATE_ROW + V, width, size)
+        w = _arena_row(flat, STATE_ROW + W, width, size)
+        nx = _arena_row(flat, WORK_ROW + NX, width, width)
+        ny = _arena_row(flat, WORK_ROW + NY, width, width)
+        fx = _arena_row(flat, WORK_ROW + FX, width, width)
+        fy = _arena_row(flat, WORK_ROW + FY, width, width)
+        tb = _arena_row(flat, WORK_ROW + TB, width, width)
+        ft = _arena_row(flat, WORK_ROW + FT, width, width)
+        tg = _arena_row(flat, WORK_ROW + TG, width, width)
+        ks = _arena_row(flat, BOND_ROW + KS, width, width)
+        kb = _arena_row(flat, BOND_ROW + KB, width, width)
+        alpha = _arena_row(flat, BOND_ROW + ALPHA, width, width)
+        npi = _arena_row(flat, BOND_ROW + NPI, width, width)
         # aligned views, made once per call: l/r the elements before/after a bond or the bonds
         # before/after an element, b a bond itself, p/n its neighbouring bonds
         xl, xr, yl, yr, tl, tr = x[:m], x[lanes:], y[:m], y[lanes:], theta[:m], theta[lanes:]
@@ -110,18 +153,19 @@ def make_thesis_advance(drag: bool, stretching: bool, bending: bool, no_slip: bo
         fxl, fxr, fyl, fyr = fx[:size], fx[lanes:], fy[:size], fy[lanes:]
         tbl, tbr, ftl, ftr, tgl, tgr = tb[:size], tb[lanes:], ft[:size], ft[lanes:], tg[:size], tg[lanes:]
         ksb, kbb, alphab, npib = ks[lanes:size], kb[lanes:size], alpha[lanes:size], npi[lanes:size]
-        sub = work[SUB][:m]
-        sup = work[SUB][lanes:size]  # the matrix is symmetric: row j's super-diagonal is row j+1's sub
-        diag = work[DIAG][:m]
+        sub = _arena_row(flat, WORK_ROW + SUB, width, m)
+        sup = _arena_row(flat, WORK_ROW + SUB, width, size)[lanes:]  # symmetric: row j's super-diagonal is row j+1's sub
+        diag = _arena_row(flat, WORK_ROW + DIAG, width, m)
         rhs = ft[lanes:size]
-        u0 = work[U0][:size]
-        v0 = work[V0][:size]
-        w0 = work[W0][:size]
-        dt_ctr = coef[DT_CTR]
-        dt_crot = coef[DT_CROT]
-        inv_ctr = coef[INV_CTR]
-        inv_crot = coef[INV_CROT]
-        icb, irb, kgb = inv_ctr[lanes:], inv_crot[lanes:], coef[KG][lanes:]
+        u0 = _arena_row(flat, WORK_ROW + U0, width, size)
+        v0 = _arena_row(flat, WORK_ROW + V0, width, size)
+        w0 = _arena_row(flat, WORK_ROW + W0, width, size)
+        dt_ctr = _arena_row(flat, COEF_ROW + DT_CTR, width, size)
+        dt_crot = _arena_row(flat, COEF_ROW + DT_CROT, width, size)
+        inv_ctr = _arena_row(flat, COEF_ROW + INV_CTR, width, size)
+        inv_crot = _arena_row(flat, COEF_ROW + INV_CROT, width, size)
+        icb, irb = inv_ctr[lanes:], inv_crot[lanes:]
+        kgb = _arena_row(flat, COEF_ROW + KG, width, size)[lanes:]
         half_dt = 0.5 * c.dt
         step = counters[0, 0]  # fibres step in lockstep
         to_monitor = c.monitor_every - step % c.monitor_every
@@ -169,7 +213,8 @@ def make_thesis_advance(drag: bool, stretching: bool, bending: bool, no_slip: bo
                 now[1, b] = ey
                 ahead = compass[NEXT_X, b] * ey - compass[NEXT_Y, b] * ex  # > 0 until the next boundary
                 behind = compass[BACK_X, b] * ey - compass[BACK_Y, b] * ex  # <= 0 once past the last one
-                event[b] = (ahead <= 0.0) | (behind > 0.0) | (counters[b, 1] >= lane[b, STOP_QUARTERS])
+                event[b] = (((ahead <= 0.0) | (behind > 0.0) | (counters[b, 1] >= lane[b, STOP_QUARTERS]))
+                            & (status[b] == RUNNING))
                 busy |= event[b]
             if not busy:
                 continue
@@ -177,7 +222,7 @@ def make_thesis_advance(drag: bool, stretching: bool, bending: bool, no_slip: bo
                 to_monitor = c.monitor_every
             ended = RUNNING
             for b in range(lanes):
-                if not (event[b] or monitor):
+                if not (event[b] or monitor) or status[b] != RUNNING:
                     continue
                 count = counters[b]
                 ex = now[0, b]

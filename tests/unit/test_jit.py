@@ -7,14 +7,16 @@ import sys
 
 from fibrerun._jit import hot_loop_vectorisation
 
-# One short run per scheme and solver, printed as the exact bits of its final state.
+# One short run per scheme and solver, alone and (thesis scheme) as a block of three, printed
+# as the exact bits of the final states.
 RUN = """
 import json, sys
 import fibrerun._jit, fibrerun.simulation
 if sys.argv[1] == "llvm-default":
     import contextlib
-    fibrerun.simulation.hot_loop_vectorisation = contextlib.nullcontext
+    fibrerun.simulation.hot_loop_vectorisation = lambda *options: contextlib.nullcontext()
 from fibrerun import load_scene, run_scene
+from fibrerun.simulation import run_scenes
 out = {}
 for label, extra in [("thesis", {}), ("listing+corr", {"integrator": {"tridiagonal": "listing"}}),
                      ("li-bdf2", {"integrator": {"scheme": "li-bdf2", "dt": 0.01}})]:
@@ -22,6 +24,8 @@ for label, extra in [("thesis", {}), ("listing+corr", {"integrator": {"tridiagon
     scene = {"fibre": {"elements": 10, "k_el": 300.0, "Re_p": 0.15}, "start": {"tilt_deg": 20.0},
              "effects": effects, "integrator": {"dt": 1e-4, **extra.get("integrator", {})}, "stop": {"t_end": 3.0}}
     out[label] = [v.hex() for v in run_scene(load_scene(scene)).final_state.ravel().tolist()]
+    block = run_scenes([load_scene({**scene, "fibre": {**scene["fibre"], "k_el": k}}) for k in (200.0, 300.0, 400.0)])
+    out[label + " block"] = [v.hex() for r in block for v in r.final_state.ravel().tolist()]
 print(json.dumps(out))
 """
 

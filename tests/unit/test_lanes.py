@@ -1,4 +1,4 @@
-"""The thesis scheme's batched kernel: many fibres in one call, each exactly as if alone."""
+"""The thesis scheme's block kernel: many fibres in one call, each exactly as if alone."""
 
 import numpy as np
 import pytest
@@ -8,7 +8,8 @@ from hypothesis import strategies as st
 from fibrerun import load_scene, run_scene
 from fibrerun.campaigns.execute import lane_groups, spread
 from fibrerun.kernels.tridiagonal import solve_exact, solve_listing
-from fibrerun.simulation import MAX_LANES, lane_key, run_scenes
+from fibrerun.kernels.thesis import LANE_BLOCK
+from fibrerun.simulation import BLOCK_MIN, MAX_LANES, _lane_args, _thesis_kernel, lane_blocks, lane_key, run_scenes
 
 from ..conftest import TRIAL_1B, merged
 
@@ -64,11 +65,30 @@ def test_a_diverging_fibre_leaves_its_batch_alone():
 
 def test_incompatible_scenes_run_apart_in_order():
     scenes = [SHORT, merged(SHORT, fibre={"elements": 12}), merged(SHORT, integrator={"scheme": "li-bdf2", "dt": 0.01}),
-              DIFFERENT[1]]
+              DIFFERENT[1], DIFFERENT[2]]
     results = run_scenes([load_scene(s) for s in scenes])
-    assert [r.summary["lanes"] for r in results] == [2, 1, 1, 2]
-    assert [r.summary["N"] for r in results] == [10, 12, 10, 10]
+    assert [r.summary["lanes"] for r in results] == [3, 1, 1, 3, 3]
+    assert [r.summary["N"] for r in results] == [10, 12, 10, 10, 10]
     assert results[2].summary["scheme"] == "li-bdf2"
+
+
+def test_too_few_fibres_for_a_block_run_alone():
+    results = run_scenes([load_scene(s) for s in DIFFERENT[:BLOCK_MIN - 1]])
+    assert [r.summary["lanes"] for r in results] == [1] * (BLOCK_MIN - 1)
+
+
+@given(count=st.integers(1, 100), max_lanes=st.integers(1, 20))
+def test_blocks_cover_the_fibres_evenly_within_the_width(count, max_lanes):
+    sizes = lane_blocks(count, max_lanes)
+    assert sum(sizes) == count and max(sizes) <= min(max_lanes, LANE_BLOCK) and max(sizes) - min(sizes) <= 1
+    assert len(sizes) == -(-count // min(max_lanes, LANE_BLOCK))  # as few blocks as the width allows
+
+
+def test_a_block_kernel_refuses_an_arena_of_another_n():
+    ten = load_scene(SHORT)
+    kernel = _thesis_kernel(load_scene(merged(SHORT, fibre={"elements": 12})), True)
+    with pytest.raises(ValueError, match="not the shape"):
+        kernel(*_lane_args([ten], LANE_BLOCK), 1)
 
 
 @settings(max_examples=40, deadline=None)
@@ -106,7 +126,7 @@ def test_batches_respect_the_width_and_keep_every_worker_busy(jobs, workers, sin
 
 def test_every_distinct_kernel_gets_warmed():
     """One representative per compiled kernel: fixed-step and adaptive li-euler differ, as
-    do a lone and a batched thesis-scheme fibre."""
+    do a lone thesis-scheme fibre and a block, and blocks of different N; a pair runs alone."""
     from fibrerun.campaigns.execute import kernel_representatives
     from fibrerun.campaigns.spec import Job
 
@@ -116,7 +136,8 @@ def test_every_distinct_kernel_gets_warmed():
 
     fixed = job(merged(SHORT, integrator={"scheme": "li-euler", "dt": 0.01}))
     adaptive = job(merged(SHORT, integrator={"scheme": "li-euler", "dt": None, "adaptive": {"tol": 1e-5}}))
-    lone, pair = job(SHORT), [job(DIFFERENT[1]), job(DIFFERENT[2])]
-    representatives = kernel_representatives([[fixed], [adaptive], [lone], pair])
-    assert len(representatives) == 4
-    assert sorted(batched for _, batched in representatives) == [False, False, False, True]
+    lone, pair, trio = job(SHORT), [job(s) for s in DIFFERENT[1:3]], [job(s) for s in DIFFERENT[3:6]]
+    trio_of_12 = [job(merged(s, fibre={"elements": 12})) for s in DIFFERENT[:3]]
+    representatives = kernel_representatives([[fixed], [adaptive], [lone], pair, trio, trio_of_12])
+    assert sorted((batched, scene["fibre"]["elements"]) for scene, batched in representatives) == [
+        (False, 10), (False, 10), (False, 10), (True, 10), (True, 12)]
