@@ -22,42 +22,55 @@ from fibrerun.kernels.geometry import unit_normal
 
 
 @inlined_kernel
-def bond_forces(xl, xr, yl, yr, tl, tr, ks, kb, nx, ny, fx, fy, tb, stretching, bending):
-    """Per bond: unit normal n (Eq. 2.10), spring force vector ``F^s n`` with
+def bond_force(j, xl, xr, yl, yr, tl, tr, ks, kb, nx, ny, fx, fy, tb, stretching, bending):
+    """Bond j: unit normal n (Eq. 2.10), spring force vector ``F^s n`` with
     ``F^s = -k_s (l - 2)`` (2.9), bending torque ``k_b (theta_r - theta_l)`` (2.12).
     ``fx``, ``fy``, ``tb`` are left alone when their effect is off."""
+    nx[j], ny[j], r = unit_normal(xr[j] - xl[j], yr[j] - yl[j])
+    if stretching:
+        f = -ks[j] * (r - 2.0)
+        fx[j] = nx[j] * f
+        fy[j] = ny[j] * f
+    if bending:
+        tb[j] = kb[j] * (tr[j] - tl[j])
+
+
+@inlined_kernel
+def bond_forces(xl, xr, yl, yr, tl, tr, ks, kb, nx, ny, fx, fy, tb, stretching, bending):
+    """``bond_force`` of every bond."""
     for j in range(xl.size):
-        nx[j], ny[j], r = unit_normal(xr[j] - xl[j], yr[j] - yl[j])
-        if stretching:
-            f = -ks[j] * (r - 2.0)
-            fx[j] = nx[j] * f
-            fy[j] = ny[j] * f
-        if bending:
-            tb[j] = kb[j] * (tr[j] - tl[j])
+        bond_force(j, xl, xr, yl, yr, tl, tr, ks, kb, nx, ny, fx, fy, tb, stretching, bending)
+
+
+@inlined_kernel
+def explicit_velocity(i, y, u, v, w, u0, v0, w0, fxl, fxr, fyl, fyr, tbl, tbr, drag_t, drag_r, dt_ctr, dt_crot, drag):
+    """Element i: keep u, v, w in u0, v0, w0, then advance them by one explicit Euler step of
+    the accelerations above (Eq. 2.39).
+
+    The spring force vectors and bending torques of the bonds before (``*l``) and after
+    (``*r``; zero beyond the ends), ``drag_t = 6 pi``, ``drag_r = 8 pi``, ``dt_ctr = dt /
+    C_tr``, ``dt_crot = dt / C_rot``. ``drag`` switches the fluid's force and torque. Uses
+    the positions at the start of the step.
+    """
+    u0[i] = u[i]
+    v0[i] = v[i]
+    w0[i] = w[i]
+    ax = -(fxr[i] - fxl[i])
+    ay = -(fyr[i] - fyl[i])
+    aw = tbr[i] - tbl[i]
+    if drag:
+        ax -= drag_t * (u[i] - y[i])
+        ay -= drag_t * v[i]
+        aw -= drag_r * (w[i] + 0.5)
+    u[i] += ax * dt_ctr[i]
+    v[i] += ay * dt_ctr[i]
+    w[i] += aw * dt_crot[i]
 
 
 @inlined_kernel
 def explicit_velocity_update(y, u, v, w, u0, v0, w0, fxl, fxr, fyl, fyr, tbl, tbr, drag_t, drag_r, dt_ctr, dt_crot,
                              drag):
-    """Keep u, v, w in u0, v0, w0, then advance them by one explicit Euler step of the
-    accelerations above (Eq. 2.39).
-
-    Per element: the spring force vectors and bending torques of the bonds before (``*l``)
-    and after (``*r``; zero beyond the ends), ``drag_t = 6 pi``, ``drag_r = 8 pi``,
-    ``dt_ctr = dt / C_tr``, ``dt_crot = dt / C_rot``. ``drag`` switches the fluid's force
-    and torque. Uses the positions at the start of the step.
-    """
+    """``explicit_velocity`` of every element."""
     for i in range(y.size):
-        u0[i] = u[i]
-        v0[i] = v[i]
-        w0[i] = w[i]
-        ax = -(fxr[i] - fxl[i])
-        ay = -(fyr[i] - fyl[i])
-        aw = tbr[i] - tbl[i]
-        if drag:
-            ax -= drag_t * (u[i] - y[i])
-            ay -= drag_t * v[i]
-            aw -= drag_r * (w[i] + 0.5)
-        u[i] += ax * dt_ctr[i]
-        v[i] += ay * dt_ctr[i]
-        w[i] += aw * dt_crot[i]
+        explicit_velocity(i, y, u, v, w, u0, v0, w0, fxl, fxr, fyl, fyr, tbl, tbr, drag_t, drag_r, dt_ctr, dt_crot,
+                          drag)

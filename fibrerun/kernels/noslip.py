@@ -20,18 +20,24 @@ from fibrerun._jit import inlined_kernel, kernel
 
 
 @inlined_kernel
-def noslip_system(ul, ur, vl, vr, wl, wr, nxp, nxb, nyp, nyb, inv_ctr, inv_crot, sub, diag, rhs):
-    """Assemble the App. D system, one row per bond (aligned arrays): the elements before
-    and after the bond (``*l``, ``*r``), the bond's normal (``*b``) and the previous bond's
+def noslip_row(j, ul, ur, vl, vr, wl, wr, nxp, nxb, nyp, nyb, inv_ctr, inv_crot, sub, diag, rhs):
+    """Row j of the App. D system, for bond j (aligned arrays): the elements before and
+    after the bond (``*l``, ``*r``), the bond's normal (``*b``) and the previous bond's
     (``*p``; zero before the first), ``inv_ctr = 1/C_tr``, ``inv_crot = 1/C_rot``.
 
     The matrix is symmetric, ``sup[j] = sub[j+1]`` to the last bit (the same products), so
     only ``sub`` is written: the solver reads ``sup`` as ``sub`` shifted by one row.
     """
+    rhs[j] = -((ur[j] - ul[j]) * nyb[j] - nxb[j] * (vr[j] - vl[j]) + (wr[j] + wl[j]))
+    diag[j] = -2.0 * (nxb[j] * nxb[j] + nyb[j] * nyb[j]) * inv_ctr[j] - 2.0 * inv_crot[j]
+    sub[j] = (nyp[j] * nyb[j] + nxb[j] * nxp[j]) * inv_ctr[j] - inv_crot[j]
+
+
+@inlined_kernel
+def noslip_system(ul, ur, vl, vr, wl, wr, nxp, nxb, nyp, nyb, inv_ctr, inv_crot, sub, diag, rhs):
+    """The App. D system, ``noslip_row`` of every bond."""
     for j in range(ul.size):
-        rhs[j] = -((ur[j] - ul[j]) * nyb[j] - nxb[j] * (vr[j] - vl[j]) + (wr[j] + wl[j]))
-        diag[j] = -2.0 * (nxb[j] * nxb[j] + nyb[j] * nyb[j]) * inv_ctr[j] - 2.0 * inv_crot[j]
-        sub[j] = (nyp[j] * nyb[j] + nxb[j] * nxp[j]) * inv_ctr[j] - inv_crot[j]
+        noslip_row(j, ul, ur, vl, vr, wl, wr, nxp, nxb, nyp, nyb, inv_ctr, inv_crot, sub, diag, rhs)
 
 
 @inlined_kernel

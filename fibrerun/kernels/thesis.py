@@ -26,9 +26,11 @@ keeps one entry per combination. One fibre (``elements=0``, B = 1) takes any N. 
 (``elements=N``) is ``LANE_BLOCK`` fibres of that N: with N and B compile-time constants
 every row of the arena sits at a constant offset from its start, so LLVM knows the distance
 between any two accesses, and the loops run vectorised without the overlap checks it must
-otherwise insert in front of each of them (with the width and unrolling that
-``fibrerun.simulation`` compiles blocks at, 16 fibres at N = 60: 5.6 -> 4.2 ns per element-step,
-``benchmarks/bench_kernels.py``).
+otherwise insert in front of each of them. It also proves safe a single pass that does
+steps 1 and 2 and assembles the system of step 3, each depending on entries one vector
+back, where a lone fibre's passes stay apart (16 fibres at N = 60, with the width and
+unrolling ``fibrerun.simulation`` compiles blocks at: 5.6 ns per element-step before blocks,
+4.2 in one arena, about 3.8 in one pass; ``benchmarks/bench_kernels.py``).
 """
 
 from __future__ import annotations
@@ -39,10 +41,10 @@ import numpy as np
 
 from fibrerun._jit import inlined_kernel, kernel
 from fibrerun.kernels.correction import correction_spin, correction_torques
-from fibrerun.kernels.forces import bond_forces, explicit_velocity_update
+from fibrerun.kernels.forces import bond_force, bond_forces, explicit_velocity, explicit_velocity_update
 from fibrerun.kernels.geometry import chord_deflection
 from fibrerun.kernels.guard import check_and_record
-from fibrerun.kernels.noslip import noslip_system, tangential_impulse
+from fibrerun.kernels.noslip import noslip_row, noslip_system, tangential_impulse
 from fibrerun.kernels.orientation import boundary_direction, track_quarters, unwrapped_orientation
 from fibrerun.kernels.stepping import DIVERGED, RUNNING, STOPPED
 from fibrerun.kernels.tridiagonal import solve_exact, solve_listing
@@ -171,11 +173,24 @@ def make_thesis_advance(drag: bool, stretching: bool, bending: bool, no_slip: bo
         to_monitor = c.monitor_every - step % c.monitor_every
         event = np.zeros(lanes, dtype=np.bool_)
         for _ in range(n_steps):
-            bond_forces(xl, xr, yl, yr, tl, tr, ksb, kbb, nxb, nyb, fxb, fyb, tbb, stretching, bending)
-            explicit_velocity_update(y, u, v, w, u0, v0, w0, fxl, fxr, fyl, fyr, tbl, tbr, c.drag_t, c.drag_r,
-                                     dt_ctr, dt_crot, drag)
+            if block:
+                # one pass: bond i, then element i (its bonds are done), then the system row of
+                # the bond before it (both its elements are done); the dependences reach back
+                # LANE_BLOCK entries, one vector
+                for i in range(size):
+                    if i < m:
+                        bond_force(i, xl, xr, yl, yr, tl, tr, ksb, kbb, nxb, nyb, fxb, fyb, tbb, stretching, bending)
+                    explicit_velocity(i, y, u, v, w, u0, v0, w0, fxl, fxr, fyl, fyr, tbl, tbr, c.drag_t, c.drag_r,
+                                      dt_ctr, dt_crot, drag)
+                    if no_slip and i >= lanes:
+                        noslip_row(i - lanes, ul, ur, vl, vr, wl, wr, nxp, nxb, nyp, nyb, icb, irb, sub, diag, rhs)
+            else:
+                bond_forces(xl, xr, yl, yr, tl, tr, ksb, kbb, nxb, nyb, fxb, fyb, tbb, stretching, bending)
+                explicit_velocity_update(y, u, v, w, u0, v0, w0, fxl, fxr, fyl, fyr, tbl, tbr, c.drag_t, c.drag_r,
+                                         dt_ctr, dt_crot, drag)
+                if no_slip:
+                    noslip_system(ul, ur, vl, vr, wl, wr, nxp, nxb, nyp, nyb, icb, irb, sub, diag, rhs)
             if no_slip:
-                noslip_system(ul, ur, vl, vr, wl, wr, nxp, nxb, nyp, nyb, icb, irb, sub, diag, rhs)
                 if listing_solver:
                     solve_listing(sub, diag, sup, rhs, lanes)
                 else:
