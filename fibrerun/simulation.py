@@ -303,6 +303,16 @@ class LaneArgs(NamedTuple):
         """Fibre b's part of a lane-minor array (rows kept), as a contiguous copy."""
         return np.ascontiguousarray(array.reshape(*array.shape[:-1], -1, self.lanes)[..., b])
 
+    def alone(self, b: int) -> LaneArgs:
+        """Fibre b's arguments for the one-fibre kernel, a copy that goes on where it is."""
+        arena = _aligned_zeros(self.arena.size // self.lanes)
+        arena[:] = self.fibre(self.rows, b).ravel()
+        one = slice(b, b + 1)
+        return LaneArgs(arena, self.consts, self.lane[one].copy(), self.ends[..., one].copy(),
+                        self.compass[:, one].copy(), self.counters[one].copy(), self.crossing_t[one].copy(),
+                        self.crossing_defl[one].copy(), self.extremes[one].copy(), self.failure[one].copy(),
+                        self.status[one].copy())
+
 
 def _aligned_zeros(count: int) -> np.ndarray:
     """``count`` zeroed float64 that start on a 64-byte cache line. With B a
@@ -407,45 +417,68 @@ def run_scenes(resolveds: list[ResolvedScene], max_lanes: int = MAX_LANES) -> li
 
 
 def _run_lanes(resolveds: list[ResolvedScene]) -> list[RunResult]:
-    """The thesis scheme for one fibre, or for a block of fibres of one lane key; a fibre
-    that ends stays in its lane, stepped but ignored, until the block's last one ends."""
+    """The thesis scheme for one fibre, or for a block of fibres of one lane key. A fibre that
+    ends stays in its lane, stepped but ignored; once fewer than ``BLOCK_MIN`` run on (or than
+    the block began with), each goes on alone: the block would cost them 8 lanes a step."""
     for r in resolveds:
         _warn_unstable(r)
     first = resolveds[0]
     batched = len(resolveds) > 1
-    compile_s = compile_kernel(first, batched)
-    advance = _thesis_kernel(first, batched)
+    compile_s = [compile_kernel(first, batched)] * len(resolveds)
     args = _lane_args(resolveds, LANE_BLOCK if batched else 1)
-    record = first.scene.record
-    chunk = max(1, round(record.every / first.dt)) if record else max(1, round(CHUNK_T / first.dt))
-    active = list(range(len(resolveds)))
-    frames: list[list[np.ndarray]] = [[args.fibre(args.state[[X, Y, THETA]], b)] for b in active]
-    frames_t: list[list[float]] = [[0.0] for _ in active]
-    wall = [0.0] * len(resolveds)
-    results: list[RunResult | None] = [None] * len(resolveds)
-    while active:
-        step = int(args.counters[0, 0])
-        target = min(min(resolveds[b].total_steps for b in active), (step // chunk + 1) * chunk)
-        tic = time.perf_counter()
-        advance(*args, target - step)
-        share = (time.perf_counter() - tic) / len(active)
-        step = int(args.counters[0, 0])
-        running_on = []
-        for b in active:
-            wall[b] += share
-            running = args.status[b] == RUNNING
-            if record and running and (step % chunk == 0 or step == resolveds[b].total_steps):
-                frames_t[b].append(step * first.dt)
-                frames[b].append(args.fibre(args.state[[X, Y, THETA]], b))
-            if running and step < resolveds[b].total_steps:
-                running_on.append(b)
-                continue
-            results[b] = _lane_result(resolveds[b], args, b, frames_t[b], frames[b], wall[b], compile_s,
-                                      len(resolveds))
-            if running:  # reached its t_end: ignored from now on
-                args.status[b] = STOPPED
-        active = running_on
-    return results
+    frames = [[args.fibre(args.state[[X, Y, THETA]], b)] for b in range(len(resolveds))]
+    run = _LaneRun(resolveds, frames, [[0.0] for _ in resolveds], [0.0] * len(resolveds), compile_s,
+                   [None] * len(resolveds))
+    lanes = list(enumerate(range(len(resolveds))))
+    remaining = run.advance(_thesis_kernel(first, batched), args, lanes, min(BLOCK_MIN, len(resolveds)))
+    if remaining:
+        compile_alone = compile_kernel(first)
+        for b, i in remaining:
+            run.compile_s[i] += compile_alone
+            run.advance(_thesis_kernel(first, False), args.alone(b), [(0, i)], 1)
+    return run.results
+
+
+@dataclass
+class _LaneRun:
+    """What the fibres of one ``_run_lanes`` call gather, by fibre: frames, wall time, results."""
+
+    resolveds: list[ResolvedScene]
+    frames: list[list[np.ndarray]]
+    frames_t: list[list[float]]
+    wall: list[float]
+    compile_s: list[float]
+    results: list[RunResult | None]
+
+    def advance(self, kernel, args: LaneArgs, lanes: list[tuple[int, int]], fewest: int) -> list[tuple[int, int]]:
+        """Step the fibres (lane in ``args``, fibre) to their ends, recording frames and each
+        result as its fibre ends, while at least ``fewest`` run; returns those still running."""
+        first = self.resolveds[0]
+        record = first.scene.record
+        chunk = max(1, round(record.every / first.dt)) if record else max(1, round(CHUNK_T / first.dt))
+        while len(lanes) >= fewest and lanes:
+            step = int(args.counters[0, 0])
+            target = min(min(self.resolveds[i].total_steps for _, i in lanes), (step // chunk + 1) * chunk)
+            tic = time.perf_counter()
+            kernel(*args, target - step)
+            share = (time.perf_counter() - tic) / len(lanes)
+            step = int(args.counters[0, 0])
+            running_on = []
+            for b, i in lanes:
+                self.wall[i] += share
+                running = args.status[b] == RUNNING
+                if record and running and (step % chunk == 0 or step == self.resolveds[i].total_steps):
+                    self.frames_t[i].append(step * first.dt)
+                    self.frames[i].append(args.fibre(args.state[[X, Y, THETA]], b))
+                if running and step < self.resolveds[i].total_steps:
+                    running_on.append((b, i))
+                    continue
+                self.results[i] = _lane_result(self.resolveds[i], args, b, self.frames_t[i], self.frames[i],
+                                               self.wall[i], self.compile_s[i], len(self.resolveds))
+                if running:  # reached its t_end: ignored from now on
+                    args.status[b] = STOPPED
+            lanes = running_on
+        return lanes
 
 
 def _lane_result(resolved: ResolvedScene, args: LaneArgs, b: int, frames_t: list[float], frames: list[np.ndarray],

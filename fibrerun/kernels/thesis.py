@@ -28,9 +28,9 @@ every row of the arena sits at a constant offset from its start, so LLVM knows t
 between any two accesses, and the loops run vectorised without the overlap checks it must
 otherwise insert in front of each of them. It also proves safe a single pass that does
 steps 1 and 2 and assembles the system of step 3, each depending on entries one vector
-back, where a lone fibre's passes stay apart (16 fibres at N = 60, with the width and
-unrolling ``fibrerun.simulation`` compiles blocks at: 5.6 ns per element-step before blocks,
-4.2 in one arena, about 3.8 in one pass; ``benchmarks/bench_kernels.py``).
+back, where a lone fibre's passes stay apart. 16 fibres at N = 60, with the width and
+unrolling ``fibrerun.simulation`` compiles blocks at, per element-step against the listing's
+(``benchmarks/bench_kernels.py``): 0.28 before blocks, 0.22 in one arena, 0.19 in one pass.
 """
 
 from __future__ import annotations

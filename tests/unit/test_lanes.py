@@ -9,7 +9,8 @@ from fibrerun import load_scene, run_scene
 from fibrerun.campaigns.execute import lane_groups, spread
 from fibrerun.kernels.tridiagonal import solve_exact, solve_listing
 from fibrerun.kernels.thesis import LANE_BLOCK
-from fibrerun.simulation import BLOCK_MIN, MAX_LANES, _lane_args, _thesis_kernel, lane_blocks, lane_key, run_scenes
+from fibrerun.simulation import (BLOCK_MIN, MAX_LANES, LaneArgs, _lane_args, _thesis_kernel, lane_blocks, lane_key,
+                                 run_scenes)
 
 from ..conftest import TRIAL_1B, merged
 
@@ -34,12 +35,16 @@ def same_result(a, b):
         np.testing.assert_array_equal(getattr(a.trajectory, field), getattr(b.trajectory, field))
 
 
-def test_a_batch_gives_each_fibre_its_lone_run_bit_for_bit():
+def test_a_batch_gives_each_fibre_its_lone_run_bit_for_bit(monkeypatch):
     resolved = [load_scene(s) for s in DIFFERENT]
     assert len({lane_key(r) for r in resolved}) == 1
+    handed_on = []
+    alone = LaneArgs.alone
+    monkeypatch.setattr(LaneArgs, "alone", lambda args, b: handed_on.append(b) or alone(args, b))
     batched = run_scenes(resolved)
     assert [r.summary["lanes"] for r in batched] == [len(DIFFERENT)] * len(DIFFERENT)
     assert len({r.summary["t_final"] for r in batched}) > 3  # they end at different times
+    assert len(handed_on) == BLOCK_MIN - 1  # the last ones went on alone
     for r, b in zip(resolved, batched):
         alone = run_scene(r)
         assert alone.summary["lanes"] == 1
