@@ -339,7 +339,7 @@ def _lane_args(resolveds: list[ResolvedScene], lanes: int = 1) -> LaneArgs:
         rows[first_row:first_row + count, :length * lanes] = np.stack(rows_of_fibre, axis=-1).reshape(count, -1)
 
     interleave(STATE_ROW, [a.state for a in fibres])
-    interleave(COEF_ROW, [_coefficients(a.consts, np.empty((N_COEF, n))) for a in fibres])
+    interleave(COEF_ROW, [_coefficients(a.consts, n) for a in fibres])
     interleave(BOND_ROW, [np.stack([a.ks, a.kb, a.alpha, a.npi]) for a in fibres])
     lane = np.empty((lanes, N_LANE))
     for b, a in enumerate(fibres):
@@ -362,9 +362,11 @@ def _lane_args(resolveds: list[ResolvedScene], lanes: int = 1) -> LaneArgs:
         np.stack([a.extremes for a in fibres]), np.stack([a.failure for a in fibres]), status)
 
 
-def _coefficients(c: StepConstants, rows: np.ndarray) -> np.ndarray:
-    """The per-element coefficient rows of one fibre (``N_COEF``, N), filled from its constants."""
-    rows[DT_CTR], rows[DT_CROT], rows[INV_CTR], rows[INV_CROT], rows[KG] = c.dt_ctr, c.dt_crot, c.inv_ctr, c.inv_crot, c.kg
+def _coefficients(c: StepConstants, n: int) -> np.ndarray:
+    """The per-element coefficient rows (``N_COEF``, n) of a fibre of n elements."""
+    rows = np.empty((N_COEF, n))
+    rows[DT_CTR], rows[DT_CROT], rows[INV_CTR], rows[INV_CROT] = c.dt_ctr, c.dt_crot, c.inv_ctr, c.inv_crot
+    rows[KG] = c.kg
     return rows
 
 

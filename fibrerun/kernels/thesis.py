@@ -88,9 +88,9 @@ NEXT_X, NEXT_Y, BACK_X, BACK_Y = range(4)
 
 
 @inlined_kernel
-def _arena_row(flat, row, width, n):
+def _arena_row(arena, row, width, n):
     """The first ``n`` entries of arena row ``row`` (rows of ``width``), as a view."""
-    return flat[row * width:row * width + n]
+    return arena[row * width:row * width + n]
 
 
 @functools.cache
@@ -102,9 +102,9 @@ def make_thesis_advance(drag: bool, stretching: bool, bending: bool, no_slip: bo
 
     ``advance(arena, c, lane, ends, compass, counters, crossing_t, crossing_defl, extremes,
     failure, status, n_steps)`` takes at most ``n_steps`` steps of every fibre. ``arena``
-    holds the per-element and per-bond rows, (N_ROWS, (N + 1) B) flattened. Per fibre (lanes on the
-    last axis): ``ends`` (2, 2, B), the end-to-end vector after even and odd steps;
-    ``compass`` (4, B), the quarter boundaries around it. Per fibre (one row each): ``lane``
+    holds the per-element and per-bond rows, (N_ROWS, (N + 1) B) flattened. Per fibre
+    (lanes on the last axis): ``ends`` (2, 2, B), the end-to-end vector after even and odd
+    steps; ``compass`` (4, B), the quarter boundaries around it. Per fibre (one row each): ``lane``
     (end of the start-up transient, stop angle, its quarter turns), ``counters`` (steps,
     quarter turns, ...), crossing times and deflections, extremes, ``failure`` and
     ``status`` (RUNNING, STOPPED: phi reached the stop angle, DIVERGED: the guard fired).
@@ -124,27 +124,26 @@ def make_thesis_advance(drag: bool, stretching: bool, bending: bool, no_slip: bo
         if block and (arena.shape[0] != N_ROWS * block_width or status.size != lanes):
             # also tells LLVM the arena's length, from which it derives every row's offset
             raise ValueError("the arena is not the shape this block kernel was compiled for")
-        flat = arena
         size = width - lanes  # N B element entries; bonds are entries lanes .. size - 1 of padded rows
         m = size - lanes
         last = size - lanes
-        x = _arena_row(flat, STATE_ROW + X, width, size)
-        y = _arena_row(flat, STATE_ROW + Y, width, size)
-        theta = _arena_row(flat, STATE_ROW + THETA, width, size)
-        u = _arena_row(flat, STATE_ROW + U, width, size)
-        v = _arena_row(flat, STATE_ROW + V, width, size)
-        w = _arena_row(flat, STATE_ROW + W, width, size)
-        nx = _arena_row(flat, WORK_ROW + NX, width, width)
-        ny = _arena_row(flat, WORK_ROW + NY, width, width)
-        fx = _arena_row(flat, WORK_ROW + FX, width, width)
-        fy = _arena_row(flat, WORK_ROW + FY, width, width)
-        tb = _arena_row(flat, WORK_ROW + TB, width, width)
-        ft = _arena_row(flat, WORK_ROW + FT, width, width)
-        tg = _arena_row(flat, WORK_ROW + TG, width, width)
-        ks = _arena_row(flat, BOND_ROW + KS, width, width)
-        kb = _arena_row(flat, BOND_ROW + KB, width, width)
-        alpha = _arena_row(flat, BOND_ROW + ALPHA, width, width)
-        npi = _arena_row(flat, BOND_ROW + NPI, width, width)
+        x = _arena_row(arena, STATE_ROW + X, width, size)
+        y = _arena_row(arena, STATE_ROW + Y, width, size)
+        theta = _arena_row(arena, STATE_ROW + THETA, width, size)
+        u = _arena_row(arena, STATE_ROW + U, width, size)
+        v = _arena_row(arena, STATE_ROW + V, width, size)
+        w = _arena_row(arena, STATE_ROW + W, width, size)
+        nx = _arena_row(arena, WORK_ROW + NX, width, width)
+        ny = _arena_row(arena, WORK_ROW + NY, width, width)
+        fx = _arena_row(arena, WORK_ROW + FX, width, width)
+        fy = _arena_row(arena, WORK_ROW + FY, width, width)
+        tb = _arena_row(arena, WORK_ROW + TB, width, width)
+        ft = _arena_row(arena, WORK_ROW + FT, width, width)
+        tg = _arena_row(arena, WORK_ROW + TG, width, width)
+        ks = _arena_row(arena, BOND_ROW + KS, width, width)
+        kb = _arena_row(arena, BOND_ROW + KB, width, width)
+        alpha = _arena_row(arena, BOND_ROW + ALPHA, width, width)
+        npi = _arena_row(arena, BOND_ROW + NPI, width, width)
         # aligned views, made once per call: l/r the elements before/after a bond or the bonds
         # before/after an element, b a bond itself, p/n its neighbouring bonds
         xl, xr, yl, yr, tl, tr = x[:m], x[lanes:], y[:m], y[lanes:], theta[:m], theta[lanes:]
@@ -155,19 +154,20 @@ def make_thesis_advance(drag: bool, stretching: bool, bending: bool, no_slip: bo
         fxl, fxr, fyl, fyr = fx[:size], fx[lanes:], fy[:size], fy[lanes:]
         tbl, tbr, ftl, ftr, tgl, tgr = tb[:size], tb[lanes:], ft[:size], ft[lanes:], tg[:size], tg[lanes:]
         ksb, kbb, alphab, npib = ks[lanes:size], kb[lanes:size], alpha[lanes:size], npi[lanes:size]
-        sub = _arena_row(flat, WORK_ROW + SUB, width, m)
-        sup = _arena_row(flat, WORK_ROW + SUB, width, size)[lanes:]  # symmetric: row j's super-diagonal is row j+1's sub
-        diag = _arena_row(flat, WORK_ROW + DIAG, width, m)
+        sub = _arena_row(arena, WORK_ROW + SUB, width, m)
+        # the matrix is symmetric: row j's super-diagonal is row j+1's sub
+        sup = _arena_row(arena, WORK_ROW + SUB, width, size)[lanes:]
+        diag = _arena_row(arena, WORK_ROW + DIAG, width, m)
         rhs = ft[lanes:size]
-        u0 = _arena_row(flat, WORK_ROW + U0, width, size)
-        v0 = _arena_row(flat, WORK_ROW + V0, width, size)
-        w0 = _arena_row(flat, WORK_ROW + W0, width, size)
-        dt_ctr = _arena_row(flat, COEF_ROW + DT_CTR, width, size)
-        dt_crot = _arena_row(flat, COEF_ROW + DT_CROT, width, size)
-        inv_ctr = _arena_row(flat, COEF_ROW + INV_CTR, width, size)
-        inv_crot = _arena_row(flat, COEF_ROW + INV_CROT, width, size)
+        u0 = _arena_row(arena, WORK_ROW + U0, width, size)
+        v0 = _arena_row(arena, WORK_ROW + V0, width, size)
+        w0 = _arena_row(arena, WORK_ROW + W0, width, size)
+        dt_ctr = _arena_row(arena, COEF_ROW + DT_CTR, width, size)
+        dt_crot = _arena_row(arena, COEF_ROW + DT_CROT, width, size)
+        inv_ctr = _arena_row(arena, COEF_ROW + INV_CTR, width, size)
+        inv_crot = _arena_row(arena, COEF_ROW + INV_CROT, width, size)
         icb, irb = inv_ctr[lanes:], inv_crot[lanes:]
-        kgb = _arena_row(flat, COEF_ROW + KG, width, size)[lanes:]
+        kgb = _arena_row(arena, COEF_ROW + KG, width, size)[lanes:]
         half_dt = 0.5 * c.dt
         step = counters[0, 0]  # fibres step in lockstep
         to_monitor = c.monitor_every - step % c.monitor_every
