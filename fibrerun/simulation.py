@@ -378,8 +378,8 @@ def _warn_unstable(resolved: ResolvedScene) -> None:
 
 def lane_blocks(count: int, max_lanes: int = MAX_LANES) -> list[int]:
     """How ``run_scenes`` splits ``count`` fibres of one lane key: the sizes of consecutive
-    blocks, as even as the width (``LANE_BLOCK``, or ``max_lanes`` if smaller) allows. A
-    block of fewer than ``BLOCK_MIN`` fibres (or of 1) runs each of its fibres alone."""
+    blocks, as even as the width (``LANE_BLOCK``, or ``max_lanes`` if smaller) allows; which
+    of them run in the block kernel says ``batched_block``."""
     width = max(1, min(max_lanes, LANE_BLOCK))
     size, extra = divmod(count, -(-count // width))
     return [size + (k < extra) for k in range(-(-count // width))]

@@ -161,11 +161,13 @@ def _split(ordered: list[Job], count: int) -> list[list[Job]]:
     return [ordered[a:b] for a, b in zip(bounds, bounds[1:])]
 
 
-def kernel_representatives(groups: list[list[Job]]) -> list[tuple[dict, bool]]:
+def kernel_representatives(groups: list[list[Job]], max_lanes: int | None = None) -> list[tuple[dict, bool]]:
     """One (scene, batched) pair per distinct compiled kernel among the tasks: ``batched``
-    where ``run_scenes`` will give a job's lane key a block (the block kernel is compiled
-    for its N)."""
-    from fibrerun.simulation import batched_block, lane_blocks, lane_key
+    where ``run_scenes`` (with ``max_lanes``) will give a job's lane key a block (the block
+    kernel is compiled for its N)."""
+    from fibrerun.simulation import MAX_LANES, batched_block, lane_blocks, lane_key
+
+    width = max_lanes or MAX_LANES
 
     seen: dict[tuple, tuple[dict, bool]] = {}
     for group in groups:
@@ -173,8 +175,8 @@ def kernel_representatives(groups: list[list[Job]]) -> list[tuple[dict, bool]]:
         for job in group:
             scene = job.resolved.scene
             key_of_lanes = lane_key(job.resolved)
-            batched = key_of_lanes is not None and any(batched_block(size)
-                                                       for size in lane_blocks(sharing[key_of_lanes]))
+            batched = key_of_lanes is not None and any(batched_block(size, width)
+                                                       for size in lane_blocks(sharing[key_of_lanes], width))
             key = (frozenset(scene.effects), scene.integrator.scheme, scene.integrator.tridiagonal, job.resolved.rigid,
                    job.resolved.adaptive, job.resolved.elements if batched else None)
             seen.setdefault(key, (scene.model_dump(mode="json"), batched))
@@ -240,7 +242,7 @@ def run_campaigns(
     todo = [entries[0][2] for entries in owners.values()]
     client, cluster = _open_client(workers, scheduler)
     groups = batches(todo, batch_cost, len(client.scheduler_info()["workers"]), max_lanes)
-    representatives = kernel_representatives(groups)
+    representatives = kernel_representatives(groups, max_lanes)
     warm_kernels(representatives)  # compile here, once: workers only load the cache
 
     names = ", ".join(c.name for c, _ in campaigns)

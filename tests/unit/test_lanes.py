@@ -146,3 +146,6 @@ def test_every_distinct_kernel_gets_warmed():
     representatives = kernel_representatives([[fixed], [adaptive], [lone], pair, trio, trio_of_12])
     assert sorted((batched, scene["fibre"]["elements"]) for scene, batched in representatives) == [
         (False, 10), (False, 10), (False, 10), (True, 10), (True, 12)]
+    # with blocks of at most 2 the pair gets one too, and the trios run as a block and a single
+    narrow = kernel_representatives([[lone], pair, trio], max_lanes=2)
+    assert sorted(batched for _, batched in narrow) == [False, True]
