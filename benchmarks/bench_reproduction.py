@@ -5,13 +5,16 @@ Each is one ``fibrerun campaign`` command over the five campaign files (one Loca
 jobs longest first across all campaigns, compatible fibres batched), into a fresh results
 folder, timed from the command's start to its end: cluster start-up, kernel loading and
 Parquet writes included; every kernel is compiled (or loaded) once before the timed runs, so
-they load it from the on-disk cache (a cold compile is measured apart in bench_kernels.py). li-bdf2 runs every trial that its effects allow (the angular
-correction and the listing's solver are the thesis scheme's alone; those trials stay on it).
+they load it from the on-disk cache (a cold compile is measured apart in bench_kernels.py).
+li-bdf2 runs every trial that its effects allow (the angular correction is the thesis
+scheme's alone; those trials stay on it), with the exact no-slip solve.
 
-Accuracy of the li-bdf2 run: each crossing time and TG against the thesis-scheme run of
-the same trial, whose own time-step error is below 1e-4 (campaigns/convergence.yaml), next
-to the precision the thesis printed them with (half a unit of the last digit: 266.6 is
-+-0.05, 1.9e-4 relative).
+Accuracy of the li-bdf2 run: each crossing time and TG against the thesis-scheme run of the
+same trial, next to the precision the thesis printed them with (half a unit of the last
+digit: 266.6 is +-0.05, 1.9e-4 relative). The thesis trials run the listing's printed
+tridiagonal routine, whose own first-order time-step error (up to 2.6 % for 3(d), see the
+report) is then part of the difference; their companions ``<trial>/model/dt=...`` already
+run li-bdf2.
 
     python benchmarks/bench_reproduction.py [--dt 0.005 0.0025] [--workers 2]
 """
@@ -93,7 +96,7 @@ def main() -> None:
             line += f" {worst.median():>11.1e} {worst.max():>12.1e} {int((worst > 1.9e-4).sum()):>8}"
         print(line)
     print(f"li-bdf2 runs the {int(((runs[-1][3]['scheme'] == 'li-bdf2')).sum())} jobs its effects allow; the others "
-          "(angular correction, the listing's solver) stay on the thesis scheme. diff: |relative difference| from "
+          "(angular correction) stay on the thesis scheme. diff: |relative difference| from "
           "the thesis-scheme run over t90..t360 and TG, per job (median, largest, count above 1.9e-4, the printed "
           "precision of TG = 266.6)")
     for _, dt, _, df in runs[1:]:

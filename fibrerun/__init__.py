@@ -5,7 +5,7 @@ Units: lengths in the element radius a_o, time t* = t G; a fibre of N elements i
 
 __version__ = "0.1.0"
 
-MODEL_VERSION = "2"
+MODEL_VERSION = "3"
 """Salt of every scene hash: bump it when a change alters the numbers a scene produces."""
 
 from fibrerun.scenes import SceneError, load_scene, resolve_scene  # noqa: E402

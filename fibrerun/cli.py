@@ -58,7 +58,8 @@ def format_summary(summary: dict, source: str) -> str:
         f"  deflection at 180 deg     {_fmt(s['deflection_at_180'])} fibre lengths   (max {_fmt(s['max_deflection'])})",
         f"  bond strain               {_fmt(s['strain_min'])} .. {_fmt(s['strain_max'])}",
         f"  centroid lag              {_fmt(s['centroid_lag'])} fibre lengths",
-        f"  max relative speed        {_fmt(s['max_relative_speed'])} a_o G    max profile {_fmt(s['max_profile_pct'])} %",
+        f"  max relative speed        {_fmt(s['max_relative_speed'])} a_o G    (tip edge, x: {_fmt(s['max_tip_edge_slip_x'])})",
+        f"  max profile               {_fmt(s['max_profile_pct'])} % of the midpoint length",
         "",
         f"  status {s['status']}" + (f": {s['error']}" if s["error"] else ""),
         f"  wall {s['wall_s']:.3f} s ({1e9 * s['wall_s'] / max(1, s['element_steps']):.1f} ns per element-step), "
@@ -133,8 +134,8 @@ def _cmd_campaign(args) -> int:
             overridden = [c.with_integrator(args.scheme, _dt_value(args.dt)) for c in campaigns]
             for (campaign, kept), original in zip(overridden, campaigns):
                 if kept:
-                    print(f"{original.name}: {', '.join(kept)} kept on the thesis scheme (angular correction or the "
-                          f"listing's solver)", file=sys.stderr)
+                    print(f"{original.name}: {', '.join(kept)} kept on the thesis scheme (angular correction)",
+                          file=sys.stderr)
             campaigns = [c for c, _ in overridden]
     except SceneError as exc:
         print(f"error: {exc}", file=sys.stderr)

@@ -9,7 +9,7 @@ import subprocess
 import sys
 from pathlib import Path
 
-from fibrerun import __version__
+from fibrerun import MODEL_VERSION, __version__
 
 
 @functools.cache
@@ -38,6 +38,7 @@ def provenance() -> dict[str, str]:
 
     return {
         "fibrerun_version": __version__,
+        "model_version": MODEL_VERSION,
         "fibrerun_commit": git_commit(),
         "numba_version": numba.__version__,
         "numpy_version": numpy.__version__,

@@ -26,6 +26,7 @@ from fibrerun.kernels.guard import (
     RELATIVE_SPEED_MAX,
     STRAIN_MAX,
     STRAIN_MIN,
+    TIP_EDGE_SLIP_X_MAX,
 )
 from fibrerun.kernels.implicit import SINGULAR, make_implicit_advance, system_size
 from fibrerun.kernels.orientation import boundary_direction
@@ -567,6 +568,7 @@ def _result(resolved: ResolvedScene, code: int, state: np.ndarray, counters: np.
         **crossing_summary(crossing_t, crossing_defl),
         "max_deflection": float(extremes[DEFLECTION_MAX]),
         "max_relative_speed": float(extremes[RELATIVE_SPEED_MAX]),
+        "max_tip_edge_slip_x": float(extremes[TIP_EDGE_SLIP_X_MAX]),
         "max_profile_pct": 100.0 * float(extremes[PROFILE_MAX]),
         "strain_min": float(extremes[STRAIN_MIN]) if math.isfinite(extremes[STRAIN_MIN]) else None,
         "strain_max": float(extremes[STRAIN_MAX]) if math.isfinite(extremes[STRAIN_MAX]) else None,

@@ -47,6 +47,12 @@ class Job:
     resolved: ResolvedScene
 
     @property
+    def label(self) -> str:
+        """The trial, with its swept values where the campaign sweeps (``3d start.tilt_deg=30``)."""
+        return " ".join([self.trial, *(f"{k}={v:g}" if isinstance(v, float) else f"{k}={v}"
+                                       for k, v in self.params.items())])
+
+    @property
     def cost(self) -> int:
         """Estimated element-steps, for ordering and batching."""
         return self.resolved.estimated_steps * self.resolved.elements
@@ -67,17 +73,20 @@ class Campaign:
     def with_integrator(self, scheme: str, dt: float | str | None = None) -> tuple[Campaign, list[str]]:
         """The campaign with every job's integrator set to ``scheme`` (and ``dt``, if given),
         named ``<name>.<scheme>``; returns it and the trials kept on their own integrator
-        because only the thesis scheme has their effects (the angular correction, the
-        listing's tridiagonal solver)."""
+        because only the thesis scheme has their effects (the angular correction). The
+        listing's tridiagonal routine is the thesis scheme's no-slip solve: on an implicit
+        scheme the no-slip condition holds exactly, so such a job moves with an exact solve."""
         jobs, kept = [], []
         for job in self.jobs:
             scene = job.resolved.scene.model_dump(mode="json")
-            if scheme != "thesis" and ("angular_correction" in scene["effects"]
-                                       or scene["integrator"]["tridiagonal"] == "listing"):
+            if scheme != "thesis" and "angular_correction" in scene["effects"]:
                 jobs.append(job)
                 kept.append(job.trial)
                 continue
-            scene["integrator"] = {**scene["integrator"], "scheme": scheme, **({"dt": dt} if dt is not None else {})}
+            moved = {"scheme": scheme, **({"dt": dt} if dt is not None else {})}
+            if scheme != "thesis":
+                moved["tridiagonal"] = "exact"
+            scene["integrator"] = {**scene["integrator"], **moved}
             resolved = resolve_scene(validate_scene(Located(data=scene, source=f"{self.source} (--scheme {scheme})")))
             jobs.append(Job(id=resolved.hash, trial=job.trial, params=job.params, resolved=resolved))
         note = f"\n# run with --scheme {scheme}" + (f" --dt {dt}" if dt is not None else "") + "\n"

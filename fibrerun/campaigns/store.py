@@ -63,7 +63,7 @@ UNITS = {
     "start.tilt_deg": "deg", "integrator.dt": "t*", "stop.angle_deg": "deg", "stop.t_end": "t*", "record.every": "t*",
     **{f"t{a}": "t*" for a in range(90, 721, 90)}, "TG": "t*", "t_final": "t*",
     "deflection_at_180": "fibre lengths", "max_deflection": "fibre lengths", "centroid_lag": "fibre lengths",
-    "max_relative_speed": "a_o G", "max_profile_pct": "% of fibre length", "strain_min": "1", "strain_max": "1",
+    "max_relative_speed": "a_o G", "max_tip_edge_slip_x": "a_o G", "max_profile_pct": "% of fibre length", "strain_min": "1", "strain_max": "1",
     "quadrant_times": "t*", "deflection_at_crossings": "fibre lengths", "dt": "t*", "stable_dt": "t*",
     "adaptive_tol": "fibre lengths", "wall_s": "s (a batched fibre's share of its batch)", "compile_s": "s", "element_steps": "element-steps",
     "lanes": "fibres advanced together",
@@ -78,16 +78,17 @@ COLUMNS: list[tuple[str, pa.DataType]] = [
     ("C_tr", _F), ("C_rot", _F), ("k_s", _F), ("k_b", _F), ("B_342", _F), ("B_343", _F),
     ("t90", _F), ("t180", _F), ("t270", _F), ("t360", _F), ("t450", _F), ("t540", _F), ("t630", _F), ("t720", _F),
     ("TG", _F), ("quadrant_times", pa.list_(_F)),
-    ("deflection_at_180", _F), ("deflection_at_crossings", pa.list_(_F)), ("max_deflection", _F), ("max_relative_speed", _F), ("max_profile_pct", _F),
+    ("deflection_at_180", _F), ("deflection_at_crossings", pa.list_(_F)), ("max_deflection", _F), ("max_relative_speed", _F),
+    ("max_tip_edge_slip_x", _F), ("max_profile_pct", _F),
     ("strain_min", _F), ("strain_max", _F), ("centroid_lag", _F), ("t_final", _F), ("stop_reason", _S),
     ("scheme", _S), ("motion_model", _S), ("motion_reason", _S), ("dt", _F), ("adaptive_tol", _F), ("stable_dt", _F),
     ("steps", _I), ("steps_rejected", _I), ("element_steps", _I), ("wall_s", _F), ("compile_s", _F), ("lanes", _I),
-    ("fibrerun_version", _S), ("fibrerun_commit", _S), ("numba_version", _S), ("numpy_version", _S),
+    ("fibrerun_version", _S), ("model_version", _S), ("fibrerun_commit", _S), ("numba_version", _S), ("numpy_version", _S),
     ("python_version", _S), ("platform", _S), ("host", _S), ("started_at", _TS), ("finished_at", _TS),
 ]
 SCHEMA = pa.schema([pa.field(n, t, metadata={"unit": UNITS[n]} if n in UNITS else None) for n, t in COLUMNS])
 OBSERVABLES = ("t90", "t180", "t270", "t360", "TG", "deflection_at_180", "max_deflection", "max_relative_speed",
-               "max_profile_pct", "strain_min", "strain_max", "centroid_lag")
+               "max_tip_edge_slip_x", "max_profile_pct", "strain_min", "strain_max", "centroid_lag")
 
 
 def scene_row(scene: Scene) -> dict[str, Any]:

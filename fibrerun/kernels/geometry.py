@@ -73,17 +73,18 @@ def chord_deflection(x, y):
 
 @kernel
 def flow_profile(y):
-    """Extent of the fibre normal to the flow, in fibre lengths: (max y - min y + 2)/(2N).
+    """Extent of the fibre normal to the flow, as a fraction of its length read between
+    element midpoints: (max y - min y) / (2 (N - 1)).
 
-    One element diameter is added so that a straight fibre across the flow is 1 (100 %),
-    as in Sec. 3.3.1 (Fig. 3.23).
+    The thesis plots element midpoints (Fig. 3.23), so a straight fibre across the flow
+    spans the centre-to-centre length 2 a_o (N - 1) and reads 1 (100 %, Sec. 3.3.1).
     """
     lo = y[0]
     hi = y[0]
     for i in range(1, y.size):
         lo = min(lo, y[i])
         hi = max(hi, y[i])
-    return (hi - lo + 2.0) / (2.0 * y.size)
+    return (hi - lo) / (2.0 * (y.size - 1))
 
 
 @kernel
@@ -95,4 +96,25 @@ def max_relative_speed(y, u, v):
         s = math.sqrt(du * du + v[i] * v[i])
         if s > largest:
             largest = s
+    return largest
+
+
+@kernel
+def max_tip_edge_slip_x(x, y, u, w):
+    """Largest flow-direction (x) speed of a tip element's outer edge relative to the fluid
+    there, in a_o G: the reading that reproduces Sec. 3.4's 3.84 and 23.6.
+
+    The outer edge of tip element k sits one radius beyond its centre along the bond from
+    its neighbour, r = (r_x, r_y) unit; it moves at u_k - w_k r_y in x (w counter-clockwise)
+    and the fluid there at y_k + r_y (U = y).
+    """
+    n = x.size
+    largest = 0.0
+    for k, j in ((0, 1), (n - 1, n - 2)):
+        rx = x[k] - x[j]
+        ry = y[k] - y[j]
+        ry /= math.sqrt(rx * rx + ry * ry)
+        slip = abs(u[k] - w[k] * ry - (y[k] + ry))
+        if slip > largest:
+            largest = slip
     return largest

@@ -15,6 +15,7 @@ from fibrerun.kernels.geometry import (
     chord_deflection,
     flow_profile,
     max_relative_speed,
+    max_tip_edge_slip_x,
 )
 
 # Rows of the ``extremes`` array.
@@ -23,7 +24,8 @@ STRAIN_MAX = 1
 DEFLECTION_MAX = 2
 RELATIVE_SPEED_MAX = 3
 PROFILE_MAX = 4
-N_EXTREMES = 5
+TIP_EDGE_SLIP_X_MAX = 5
+N_EXTREMES = 6
 
 # Codes of the quantity that left its bounds (``failure[4]``).
 NON_FINITE = 1.0
@@ -34,7 +36,8 @@ BOND_STRAIN = 2.0
 def check_and_record(x, y, theta, u, v, w, t, step, max_abs_strain, t_settled, aligned, extremes, failure):
     """Update the running extremes; return True (and fill ``failure``) if out of bounds.
 
-    The relative speed counts only from ``t_settled`` on: a fibre starts at rest in a
+    The relative speeds (of element centres, and in x of the tips' outer edges) count only
+    from ``t_settled`` on: a fibre starts at rest in a
     moving fluid, and that start-up slip is not what Sec. 3.4 measures. The flow profile
     counts only once the fibre has first ``aligned`` with the flow (phi >= 90 deg), so
     it measures the tumbles (Fig. 3.23), not the upright start.
@@ -63,6 +66,7 @@ def check_and_record(x, y, theta, u, v, w, t, step, max_abs_strain, t_settled, a
     extremes[DEFLECTION_MAX] = max(extremes[DEFLECTION_MAX], chord_deflection(x, y))
     if t >= t_settled:
         extremes[RELATIVE_SPEED_MAX] = max(extremes[RELATIVE_SPEED_MAX], speed)
+        extremes[TIP_EDGE_SLIP_X_MAX] = max(extremes[TIP_EDGE_SLIP_X_MAX], max_tip_edge_slip_x(x, y, u, w))
     if aligned:
         extremes[PROFILE_MAX] = max(extremes[PROFILE_MAX], flow_profile(y))
     return False

@@ -4,7 +4,7 @@ Each is a small compute object (parameters in, ``.compute(trajectory)``, results
 attributes) or a pure function, shared by the driver, the tests and the reports.
 """
 
-from fibrerun.observables.bending import bending_numbers
+from fibrerun.observables.bending import bending_numbers, forgacs_mason_bending_number
 from fibrerun.observables.jeffery import Jeffery, chain_axis_ratio
 from fibrerun.observables.orientation import Orientation, crossing_summary
 from fibrerun.observables.shape import Deflection, TipOrbits
@@ -20,4 +20,5 @@ __all__ = [
     "chain_axis_ratio",
     "centroid_lag",
     "crossing_summary",
+    "forgacs_mason_bending_number",
 ]

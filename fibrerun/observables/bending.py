@@ -22,8 +22,13 @@ def bending_number_343(groups: Groups) -> float:
     ``B = k_el (4 I / pi a_o^4) (ln(2 r_c) - 1.75) / (2 r_c^4)`` with r_c = N; the fibre
     stays rigid above a critical B (regions I-III of Fig. 3.25).
     """
-    r_c = float(groups.elements)
-    return groups.k_el * (1.0 - groups.wall_ratio**4) * (math.log(2.0 * r_c) - 1.75) / (2.0 * r_c**4)
+    return forgacs_mason_bending_number(groups.k_el * (1.0 - groups.wall_ratio**4), float(groups.elements))
+
+
+def forgacs_mason_bending_number(stiffness: float, aspect_ratio: float) -> float:
+    """Eq. 3.43 from the fibre's stiffness over its viscous load, ``stiffness = (E / eta G)
+    (4 I / pi a_o^4) = 4 EI / (pi a_o^4 eta G)``, and its aspect ratio r_c."""
+    return stiffness * (math.log(2.0 * aspect_ratio) - 1.75) / (2.0 * aspect_ratio**4)
 
 
 def bending_numbers(groups: Groups) -> dict[str, float]:

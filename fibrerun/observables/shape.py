@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from fibrerun.kernels.geometry import chord_deflection, flow_profile
+from fibrerun.observables.orientation import Orientation
 
 
 class Deflection:
@@ -20,8 +21,13 @@ class Deflection:
 
 class TipOrbits:
     """Orbits of the two tips (elements 1 and N) seen from a point moving at the expected
-    centroid velocity, the fluid's at the start height (Fig. 3.23), in fibre lengths;
-    ``max_profile_pct``: the largest extent normal to the flow, % of fibre length."""
+    centroid velocity, the fluid's at the start height (Fig. 3.23), in fibre lengths.
+
+    ``profile_pct``: the extent normal to the flow in each frame, read between element
+    midpoints (``flow_profile``), % of fibre length; ``max_profile_pct``: its largest value
+    once the fibre has first aligned with the flow (phi >= 90 deg), so that the upright
+    start does not count (Sec. 3.3.1).
+    """
 
     def compute(self, trajectory) -> TipOrbits:
         length = 2.0 * trajectory.x.shape[1]
@@ -32,7 +38,8 @@ class TipOrbits:
         self.head = np.stack([trajectory.x[:, -1] - frame_x, trajectory.y[:, -1] - yc0], axis=1) / length
         self.tail = np.stack([trajectory.x[:, 0] - frame_x, trajectory.y[:, 0] - yc0], axis=1) / length
         self.profile_pct = 100.0 * np.array([flow_profile(y) for y in trajectory.y])
-        self.max_profile_pct = float(self.profile_pct.max())
+        aligned = np.cumsum(np.abs(Orientation().compute(trajectory).phi) >= 90.0) > 0
+        self.max_profile_pct = float(self.profile_pct[aligned].max()) if aligned.any() else float("nan")
         return self
 
     def plot(self, ax, **kwargs):

@@ -7,15 +7,17 @@ check that a figure holds data. Lengths are in fibre lengths, time in t* = tG.
 
 from __future__ import annotations
 
+import os
 from dataclasses import dataclass
 from pathlib import Path
 
 import matplotlib
+import matplotlib.ticker
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
-from matplotlib import animation  # noqa: E402
+from PIL import Image  # noqa: E402
 
 from fibrerun.observables import Jeffery, Orientation, TipOrbits, chain_axis_ratio  # noqa: E402
 from fibrerun.simulation import Trajectory  # noqa: E402
@@ -77,27 +79,66 @@ def orientation_against_jeffery(trajs: dict[str, Trajectory], r_e_thesis: float,
     return _save(fig, path)
 
 
-def draw_centrelines(ax, traj: Trajectory, times: list[float], title: str, *, moving: bool = False,
-                     spread: float = 0.0, kink_bond: int | None = None) -> None:
-    """The fibre's centreline at chosen times, into ``ax`` (Figs. 3.17, 3.20, 3.21, 3.24)."""
-    length = 2.0 * traj.x.shape[1]
-    for k, t in enumerate(times):
-        i = _nearest(traj, t)
-        x, y = _moving_frame(traj, i) if moving else (traj.x[i] / length, traj.y[i] / length)
-        x = x + k * spread
-        ax.plot(x, y, "-", lw=1.2, color=plt.cm.viridis(k / max(1, len(times) - 1)))
-        if kink_bond is not None:
-            ax.plot(x[kink_bond - 1 : kink_bond + 1].mean(), y[kink_bond - 1 : kink_bond + 1].mean(), "v", color=THESIS_COLOUR, ms=4)
-    ax.set_aspect("equal")
-    ax.set_title(title, fontsize=9)
-    ax.set_xlabel("x / L")
-    ax.set_ylabel("y / L")
+@dataclass
+class CentrelinePanel:
+    """One row of a centreline figure: a trajectory drawn at chosen times (Figs. 3.17,
+    3.20, 3.21, 3.24); ``moving``: seen from the point moving with the fluid, each frame
+    shifted ``spread`` fibre lengths to the right of the one before."""
+
+    trajectory: Trajectory
+    times: list[float]
+    title: str
+    moving: bool = False
+    spread: float = 0.0
+    kink_bond: int | None = None
+
+    def lines(self) -> list[tuple[np.ndarray, np.ndarray]]:
+        length = 2.0 * self.trajectory.x.shape[1]
+        out = []
+        for k, t in enumerate(self.times):
+            i = _nearest(self.trajectory, t)
+            if self.moving:
+                x, y = _moving_frame(self.trajectory, i)
+            else:
+                x, y = self.trajectory.x[i] / length, self.trajectory.y[i] / length
+            out.append((x + k * self.spread, y))
+        return out
 
 
-def centrelines(traj: Trajectory, times: list[float], path: Path, title: str, **kwargs) -> Plotted:
-    """One figure of centrelines (``draw_centrelines``), written to ``path``."""
-    fig, ax = plt.subplots(figsize=(7, 4))
-    draw_centrelines(ax, traj, times, title, **kwargs)
+def centreline_figure(panels: list[CentrelinePanel], path: Path, title: str = "", width: float = 9.0) -> Plotted:
+    """Panels of centrelines on equal axes, one above the other, each panel as tall as its
+    shapes need (limits from the data, so nothing is clipped) and no taller."""
+    drawn = [p.lines() for p in panels]
+    limits = []
+    for lines in drawn:
+        xs = np.concatenate([x for x, _ in lines])
+        ys = np.concatenate([y for _, y in lines])
+        pad = 0.04 * max(np.ptp(xs), np.ptp(ys), 0.05)
+        limits.append(((xs.min() - pad, xs.max() + pad), (ys.min() - pad, ys.max() + pad)))
+    x_span = max(hi - lo for (lo, hi), _ in limits)
+    heights = [max(hi - lo, 0.12 * x_span) for _, (lo, hi) in limits]
+    inches = [width * 0.86 * h / x_span + 0.75 for h in heights]
+    fig = plt.figure(figsize=(width, sum(inches) + (0.35 if title else 0.0)), layout="constrained")
+    grid = fig.add_gridspec(len(panels), 1, height_ratios=inches)
+    for row, (panel, lines, ((x0, x1), (y0, y1))) in enumerate(zip(panels, drawn, limits)):
+        ax = fig.add_subplot(grid[row])
+        for k, (x, y) in enumerate(lines):
+            ax.plot(x, y, "-", lw=1.2, color=plt.cm.viridis(k / max(1, len(lines) - 1)))
+            if panel.kink_bond is not None:
+                b = panel.kink_bond
+                ax.plot(x[b - 1 : b + 1].mean(), y[b - 1 : b + 1].mean(), "v", color=THESIS_COLOUR, ms=4)
+        mid = 0.5 * (x0 + x1)
+        ax.set_xlim(mid - 0.5 * x_span, mid + 0.5 * x_span)
+        y_mid, y_half = 0.5 * (y0 + y1), 0.5 * heights[row]
+        ax.set_ylim(y_mid - y_half, y_mid + y_half)
+        ax.set_aspect("equal")
+        ax.yaxis.set_major_locator(matplotlib.ticker.MaxNLocator(4))
+        ax.set_title(panel.title, fontsize=9)
+        ax.set_ylabel("y / L")
+        if row == len(panels) - 1:
+            ax.set_xlabel("x / L" + (" (frames shifted right in time)" if panel.spread else ""))
+    if title:
+        fig.suptitle(title, fontsize=10)
     return _save(fig, path)
 
 
@@ -129,11 +170,11 @@ def tip_orbits(trajs: dict[str, Trajectory], path: Path, title: str) -> Plotted:
 
 
 def against(x_ours, y_ours, x_thesis, y_thesis, path: Path, title: str, xlabel: str, ylabel: str, *,
-            logx: bool = False, extra: dict[str, tuple] | None = None) -> Plotted:
+            logx: bool = False, extra: dict[str, tuple] | None = None, ours_label: str = "as computed") -> Plotted:
     """Figs. 3.22 and E.26: one quantity against another, ours beside the thesis's."""
     fig, ax = plt.subplots(figsize=(6, 4))
     ax.plot(x_thesis, y_thesis, "s", mfc="none", color=THESIS_COLOUR, label="thesis")
-    ax.plot(x_ours, y_ours, "o-", color=OURS_COLOUR, label="fibrerun")
+    ax.plot(x_ours, y_ours, "o-", color=OURS_COLOUR, label=ours_label)
     for label, (x, y, style) in (extra or {}).items():
         ax.plot(x, y, style, label=label)
     if logx:
@@ -145,40 +186,62 @@ def against(x_ours, y_ours, x_thesis, y_thesis, path: Path, title: str, xlabel: 
     return _save(fig, path)
 
 
-def period_ratio_against_bending(series: dict[str, tuple], path: Path) -> Plotted:
-    """Fig. 3.25: TG / TG_rigid against B by Eq. 3.42 (a) and Eq. 3.43 (b)."""
-    fig, axes = plt.subplots(1, 2, figsize=(10, 4), sharey=True)
+def period_ratio_against_bending(series: dict[str, tuple], path: Path,
+                                 marks: dict[str, tuple[float, str]] | None = None) -> Plotted:
+    """Fig. 3.25: TG / TG_rigid against B by Eq. 3.42 (a) and Eq. 3.43 (b); ``marks``: a
+    vertical line at a B value, with its label, per panel key."""
+    fig, axes = plt.subplots(1, 2, figsize=(10, 4), sharey=True, layout="constrained")
     for ax, key, name in zip(axes, ("B_342", "B_343"), ("a) B by Eq. 3.42", "b) B by Eq. 3.43")):
         for label, (b_ours, r_ours, b_thesis, r_thesis, marker) in series.items():
-            ax.plot(b_ours[key], r_ours, marker + "-", color=OURS_COLOUR, label=f"fibrerun {label}")
+            ax.plot(b_ours[key], r_ours, marker + "-", color=OURS_COLOUR, label=f"as computed {label}")
             ax.plot(b_thesis[key], r_thesis, marker, mfc="none", color=THESIS_COLOUR, label=f"thesis {label}")
+        if marks and key in marks:
+            value, text = marks[key]
+            ax.axvline(value, color="0.4", ls="--", lw=0.8)
+            ax.annotate(text, (value, 0.03), xycoords=("data", "axes fraction"), xytext=(-4, 0),
+                        textcoords="offset points", fontsize=7, ha="right", va="bottom")
         ax.set_xscale("log")
         ax.set_xlabel("B")
         ax.set_title(name)
-    axes[0].set_ylabel("TG / TG_rigid")
+    axes[0].set_ylabel("period / rigid period")
     axes[0].legend(fontsize=8)
     return _save(fig, path)
 
 
 def tumble_animation(traj: Trajectory, t_from: float, t_to: float, path: Path, title: str, frames: int = 80) -> Plotted:
-    """An animated GIF of a tumble, in the frame moving with the fluid."""
+    """An animated GIF of a tumble, in the frame moving with the fluid: axes in fibre
+    lengths, each frame labelled with t* and phi."""
     idx = [_nearest(traj, t) for t in np.linspace(t_from, t_to, frames)]
-    fig, ax = plt.subplots(figsize=(4.5, 4.5))
+    phi = Orientation().compute(traj).phi
+    shapes = [_moving_frame(traj, i) for i in idx]
+    xs = np.concatenate([x for x, _ in shapes])
+    ys = np.concatenate([y for _, y in shapes])
+    half = 0.55 * max(np.ptp(xs), np.ptp(ys))
+    cx, cy = 0.5 * (xs.min() + xs.max()), 0.5 * (ys.min() + ys.max())
+    fig, ax = plt.subplots(figsize=(4.8, 4.8), layout="constrained")
     line, = ax.plot([], [], "o-", ms=2, color=OURS_COLOUR)
-    label = ax.text(0.02, 0.95, "", transform=ax.transAxes)
-    ax.set_xlim(-0.7, 0.7)
-    ax.set_ylim(-0.1, 1.1)
+    label = ax.text(0.03, 0.95, "", transform=ax.transAxes, va="top", fontsize=9)
+    ax.set_xlim(cx - half, cx + half)
+    ax.set_ylim(cy - half, cy + half)
     ax.set_aspect("equal")
+    ax.set_xlabel("x / L (moving with the fluid)")
+    ax.set_ylabel("y / L")
+    ax.grid(True, lw=0.3, color="0.85")
     ax.set_title(title, fontsize=9)
 
-    def draw(k):
-        x, y = _moving_frame(traj, idx[k])
-        line.set_data(x, y + 0.5)
-        label.set_text(f"t* = {traj.t[idx[k]]:.1f}")
-        return line, label
-
-    path.parent.mkdir(parents=True, exist_ok=True)
-    animation.FuncAnimation(fig, draw, frames=len(idx), blit=True).save(path, writer=animation.PillowWriter(fps=12))
+    fig.set_dpi(80)
+    fig.canvas.draw()
+    fig.set_layout_engine("none")  # lay out once, not at every frame
+    images = []
+    for k, i in enumerate(idx):
+        line.set_data(*shapes[k])
+        label.set_text(f"t* = {traj.t[i]:.1f}\nphi = {phi[i]:.0f} deg")
+        fig.canvas.draw()
+        frame = Image.fromarray(np.asarray(fig.canvas.buffer_rgba())[..., :3])
+        images.append(frame.quantize(colors=64, method=Image.Quantize.FASTOCTREE))
     plt.close(fig)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(f".{path.name}.tmp")
+    images[0].save(tmp, format="GIF", save_all=True, append_images=images[1:], duration=83, loop=0)
+    os.replace(tmp, path)
     return Plotted(path, len(idx) * traj.x.shape[1])
-

@@ -233,7 +233,7 @@ class ResolvedScene:
         state = np.zeros((N_STATE, n))
         state[X] = along * direction[0]
         state[Y] = along * direction[1]
-        state[THETA] = -phi0
+        state[THETA] = -phi0 if start.element_angles == "along" else 0.0
         alpha = np.zeros(n + 1)
         npi = np.zeros(n + 1, dtype=np.int64)
         bond_angle_branch(state[X], state[Y], alpha, npi, self.constants.pi)

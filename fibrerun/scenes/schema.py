@@ -119,10 +119,16 @@ class Start(_Strict):
     upright, as the listing and Trial 1(c) on); ``centred`` centres the fibre on the
     origin (Trial 1(a)). In a scene, ``start: upward`` and ``start: centred`` are the
     upright fibre.
+
+    ``element_angles: along`` turns each element with the fibre (theta = -tilt, so every
+    bond starts in rolling contact, Eq. 2.25); ``zero`` leaves theta = 0 whatever the tilt,
+    as the listing initialises it (App. F): the rolling condition is then off by twice the
+    tilt at every bond, which the angular correction (Eq. 2.26) acts on at once.
     """
 
     tilt_deg: Annotated[float, Field(ge=-180.0, le=180.0)] = 0.0
     anchor: Literal["upward", "centred"] = "upward"
+    element_angles: Literal["along", "zero"] = "along"
 
 
 def _start_shorthand(value):

@@ -21,3 +21,9 @@ trial_3a_to_90:
 trial_3e:
   args: "n=60 ao=1e-5 G=1000 rhofw=1500 kel=1e4 delta=2e-4 corr=0 thomas=full amprho=wall pi=exact phistop=360 phievery=1 tmax=300"
   t: {90: 40.0853, 180: 70.0573, 270: 114.5351, 360: 144.4370}
+trial_3d_listing:
+  args: "n=60 ao=1e-5 G=1000 rhofw=1500 kel=1e5 delta=5e-5 corr=0 thomas=listing amprho=wall pi=exact phistop=360 phievery=1 tmax=300 init=upward inertia=cylinder"
+  t: {90: 54.1355, 180: 108.3430, 270: 161.7692, 360: 211.4618}
+trial_3e_listing:
+  args: "n=60 ao=1e-5 G=1000 rhofw=1500 kel=1e4 delta=2e-4 corr=0 thomas=listing amprho=wall pi=exact phistop=360 phievery=1 tmax=300 init=upward inertia=cylinder"
+  t: {90: 40.1005, 180: 70.1363, 270: 114.2943, 360: 144.0319}

@@ -286,8 +286,11 @@ def test_sweep_forms_expand():
 
 def test_series3_campaign_is_the_thesis_series():
     campaign = load_campaign(Path(__file__).parents[2] / "campaigns" / "series3.yaml")
-    by_trial = {j.trial: j.resolved for j in campaign.jobs}
+    by_trial = {j.trial: j.resolved for j in campaign.jobs if "/" not in j.trial}
     assert sorted(by_trial) == ["3a", "3b", "3c", "3d", "3e"]
+    assert all(r.scene.integrator.tridiagonal == "listing" for r in by_trial.values())
+    companions = {j.trial for j in campaign.jobs} - set(by_trial)
+    assert {t.split("/")[0] for t in companions} == set(by_trial)
     assert [by_trial[t].groups.k_el for t in sorted(by_trial)] == pytest.approx([2e6, 1e6, 5e5, 1e5, 1e4])
     assert [by_trial[t].dt for t in sorted(by_trial)] == pytest.approx([2e-6, 5e-6, 1e-5, 5e-5, 2e-4])
     assert all(r.groups.Re_p == pytest.approx(0.15) for r in by_trial.values())
@@ -307,15 +310,19 @@ def test_several_campaigns_share_one_cluster_and_shared_jobs_run_once(tmp_path, 
 
 
 def test_scheme_override_runs_a_campaign_on_another_integrator(tmp_path, capsys):
-    path = write_campaign(tmp_path, {**SMALL, "trials": {"stiff": {}, "corrected": {
+    path = write_campaign(tmp_path, {**SMALL, "trials": {"stiff": {}, "printed": {
+        "integrator": {"tridiagonal": "listing"}, "fibre": {"k_el": 2000.0}}, "corrected": {
         "effects": ["drag", "inertia", "stretching", "bending", "no_slip", "angular_correction"]}}})
     root = tmp_path / "results"
     assert main(["campaign", str(path), "--results", str(root), "--scheme", "li-bdf2", "--dt", "0.01",
                  "--workers", "1", "--no-progress"]) == 0
     assert "corrected kept on the thesis scheme" in capsys.readouterr().err
     df = table(root / "small.li-bdf2").set_index(["trial", "fibre.Re_p"])
-    assert set(df.loc["stiff", "scheme"]) == {"li-bdf2"} and set(df.loc["stiff", "dt"]) == {0.01}
-    assert set(df.loc["corrected", "scheme"]) == {"thesis"}
+    by_trial = {trial: rows for trial, rows in df.groupby(level="trial")}
+    assert set(by_trial["stiff"]["scheme"]) == {"li-bdf2"} and set(by_trial["stiff"]["dt"]) == {0.01}
+    assert set(by_trial["corrected"]["scheme"]) == {"thesis"}
+    assert set(by_trial["printed"]["scheme"]) == {"li-bdf2"}
+    assert set(by_trial["printed"]["integrator.tridiagonal"]) == {"exact"}
     thesis = run_scene(load_scene({**BASE, "fibre": {**BASE["fibre"], "Re_p": 0.1}})).summary["t180"]
     assert df.loc[("stiff", 0.1), "t180"] == pytest.approx(thesis, rel=1e-3)
     assert main(["campaign", str(path), "--dt", "0.01"]) == 2

@@ -10,6 +10,7 @@ import pytest
 import yaml
 from PIL import Image
 
+from fibrerun.reference import thesis_reference
 from fibrerun.reports.thesis import CAMPAIGNS, build
 from fibrerun.scenes.yamlio import load_yaml_file
 
@@ -20,7 +21,10 @@ EXPECTED = ["fig-3.16.png", "fig-3.17.png", "fig-3.18.png", "fig-3.19.png", "fig
 
 
 def shrink(node, fast_flow):
+    """The scaled-down copy of a campaign node; ``fast_flow``: G = 1000 1/s (Series 3 and 4),
+    decided where a node sets the fluid, so a trial may change it."""
     if isinstance(node, dict):
+        fast_flow = node.get("fluid", {}).get("shear_rate", 1000.0 if fast_flow else 10.0) == 1000.0
         out = {k: shrink(v, fast_flow) for k, v in node.items()}
         if "elements" in out:
             out["elements"] = 6
@@ -62,9 +66,72 @@ def test_documents_hold_every_table(fixture_report):
     out, files, _ = fixture_report
     md = (out / "thesis.md").read_text()
     html = (out / "thesis.html").read_text()
-    for caption in ("Table 3.6", "Table 3.7", "Table 3.10", "Table 3.12", "Table 3.13", "Table E.15", "Series 3: periods",
-                    "Time-step convergence", "Series 4", "Run metadata", "Differences over 1 %",
+    for caption in ("Table 3.6", "Table 3.7", "Table 3.9", "Table 3.10", "Table 3.12", "Table 3.13", "Table E.15",
+                    "the Delta t* rows", "Series 3 periods", "time-step convergence", "Instants the thesis states",
+                    "Series 4", "Sec. 3.4 worked example", "Tilted starts", "Run metadata", "Differences over 1 %",
                     "What accuracy costs in time", "Observed order of convergence"):
         assert caption in md and caption in html, caption
     assert html.count("data:image/png;base64,") == 13 and "data:image/gif;base64," in html
     assert "figures/fig-3.16.png" in md
+
+
+def published_numbers(node):
+    """Every number of a published table or value list (not the free-text notes or sources)."""
+    if isinstance(node, bool) or node is None or isinstance(node, str):
+        return
+    if isinstance(node, (int, float)):
+        yield float(node)
+    elif isinstance(node, dict):
+        for key, value in node.items():
+            if not (str(key).endswith("source") or key in ("params", "page", "cpu_minutes_sgi_indy")):
+                yield from published_numbers(value)
+    elif isinstance(node, list):
+        for value in node:
+            yield from published_numbers(value)
+
+
+COMPARED = [("series1", "trial_1a", "t"), ("series1", "trial_1a", "dt_quadrant"), ("series1", "trial_1a", "jeffery_t"),
+            ("series1", "trial_1b", "t"), ("series1", "trial_1b", "dt_quadrant"), ("series2", "trials"),
+            ("series3", "trial_3a_times"), ("series3", "relative_speed", "max_dimensionless"),
+            ("bending_number", "table_3_12"), ("bending_number", "table_3_13")]
+
+
+@pytest.mark.parametrize("path", COMPARED, ids=[".".join(p) for p in COMPARED])
+def test_every_published_number_of_the_compared_tables_stands_in_the_report(fixture_report, path):
+    """Each number of these tables in fibrerun/data is printed in the report as the thesis printed it."""
+    out, _, _ = fixture_report
+    cells = {c.strip() for line in (out / "thesis.md").read_text().splitlines() if line.startswith("|")
+             for c in line.split("|")}
+    node = thesis_reference()
+    for key in path:
+        node = node[key]
+    missing = [v for v in published_numbers(node) if not ({f"{v:.5g}", f"{v:.4g}", f"{v:.3g}", f"{v:.2g}"} & cells)]
+    assert not missing, missing
+
+
+def test_series3_values_stand_beside_fibreruns(fixture_report):
+    out, _, _ = fixture_report
+    md = (out / "thesis.md").read_text()
+    for trial, pub in thesis_reference()["series3"]["trials"].items():
+        for key in ("k_b", "k_s", "TG", "max_profile_pct", "deflection_at_180"):
+            if key in pub:
+                assert any(f"{pub[key]:.{d}g}" in md for d in (3, 4, 5)), (trial, key)
+
+
+def test_results_of_another_model_version_are_refused(tmp_path, monkeypatch):
+    from fibrerun import MODEL_VERSION
+    from fibrerun.cli import main
+    from fibrerun.reports.thesis import MissingResults, load_results
+
+    from ..conftest import TRIAL_1B, merged
+
+    (tmp_path / "tiny.yaml").write_text(yaml.safe_dump(
+        {"name": "tiny", "base": merged(TRIAL_1B, fibre={"elements": 4}, stop={"t_end": 1.0})}))
+    results = tmp_path / "results"
+    assert main(["campaign", str(tmp_path / "tiny.yaml"), "--results", str(results), "--workers", "1",
+                 "--no-progress"]) == 0
+    assert load_results(tmp_path, results, names=("tiny",))["tiny"].rows["base"]["model_version"] == MODEL_VERSION
+    monkeypatch.setattr("fibrerun.scenes.resolve.MODEL_VERSION", "999")
+    monkeypatch.setattr("fibrerun.reports.thesis.MODEL_VERSION", "999")
+    with pytest.raises(MissingResults, match=f"computed by model version {MODEL_VERSION}, this is 999"):
+        load_results(tmp_path, results, names=("tiny",))
