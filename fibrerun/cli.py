@@ -105,9 +105,10 @@ def _job_table(jobs, df=None) -> str:
         params = " ".join(f"{k}={v:g}" if isinstance(v, float) else f"{k}={v}" for k, v in job.params.items())
         rows.append([job.id, job.trial, params, str(g["N"]), _fmt(g["k_el"]), _fmt(g["Re_p"]), _fmt(job.resolved.dt)]
                     + ([f"{job.cost:.2e}", "done" if r.get("status") == "ok" else ""] if df is None or not r else
-                       [_fmt(r.get("TG")), _fmt(r.get("deflection_at_180")), r.get("status", ""), _fmt(r.get("wall_s"), 3)]))
+                       [_fmt(r.get("t360")), _fmt(r.get("TG")), _fmt(r.get("deflection_at_180")), r.get("status", ""),
+                        _fmt(r.get("wall_s"), 3)]))
     head = ["job", "trial", "sweep", "N", "k_el", "Re_p", "dt"]
-    head += ["est. element-steps", ""] if df is None else ["TG", "defl. 180", "status", "wall s"]
+    head += ["est. element-steps", ""] if df is None else ["t360", "TG", "defl. 180", "status", "wall s"]
     widths = [max(len(str(x)) for x in col) for col in zip(head, *rows)]
     lines = ["  ".join(str(x).ljust(w) for x, w in zip(line, widths)).rstrip() for line in [head, *rows]]
     return "\n".join(lines)
