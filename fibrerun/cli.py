@@ -118,6 +118,7 @@ def _cmd_campaign(args) -> int:
     import time
 
     from fibrerun.campaigns import ResultStore, load_campaign, run_campaigns
+    from fibrerun.campaigns.store import StoreBusy
     from fibrerun.scenes import SceneError
 
     if args.out and len(args.file) > 1:
@@ -150,9 +151,13 @@ def _cmd_campaign(args) -> int:
             print(_job_table(campaign.jobs))
         return EXIT_OK
     tic = time.perf_counter()
-    reports = run_campaigns(list(zip(campaigns, stores)), workers=args.workers, scheduler=args.scheduler,
-                            force=args.force, progress=not args.no_progress, batch_cost=args.batch_cost,
-                            max_lanes=args.max_lanes)
+    try:
+        reports = run_campaigns(list(zip(campaigns, stores)), workers=args.workers, scheduler=args.scheduler,
+                                force=args.force, progress=not args.no_progress and sys.stderr.isatty(),
+                                batch_cost=args.batch_cost, max_lanes=args.max_lanes)
+    except StoreBusy as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return EXIT_BAD_INPUT
     wall = time.perf_counter() - tic
     ok = True
     for campaign, store in zip(campaigns, stores):
@@ -188,19 +193,23 @@ def _cmd_status(args) -> int:
 def _cmd_report(args) -> int:
     import time
 
+    from fibrerun.campaigns.store import StoreBusy
     from fibrerun.reports.thesis import MissingResults, build
     from fibrerun.scenes import SceneError
 
     tic = time.perf_counter()
     try:
         files, _ = build(Path(args.campaigns), Path(args.results), Path(args.out), run=not args.no_run,
-                         workers=args.workers, progress=not args.no_progress)
+                         workers=args.workers, progress=not args.no_progress and sys.stderr.isatty())
     except SceneError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return EXIT_BAD_INPUT
     except MissingResults as exc:
         print(f"error: {exc}", file=sys.stderr)
         return EXIT_FAILED
+    except StoreBusy as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return EXIT_BAD_INPUT
     print(f"wrote {files[0]}, {files[1]} and {len(files) - 2} figures in {time.perf_counter() - tic:.0f} s")
     return EXIT_OK
 

@@ -15,7 +15,8 @@ import pyarrow as pa
 import pyarrow.parquet as pq
 
 
-def _replace_from_temp(target: Path, write) -> None:
+def write_atomic(target: Path, write) -> None:
+    """``write(fh)`` into a temporary file beside ``target``, then replace ``target`` with it."""
     target.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=target.parent)
     try:
@@ -30,7 +31,7 @@ def _replace_from_temp(target: Path, write) -> None:
 
 
 def write_text_atomic(path: str | Path, text: str) -> None:
-    _replace_from_temp(Path(path), lambda fh: fh.write(text.encode("utf-8")))
+    write_atomic(Path(path), lambda fh: fh.write(text.encode("utf-8")))
 
 
 def write_json_atomic(path: str | Path, data: Any) -> None:
@@ -38,4 +39,4 @@ def write_json_atomic(path: str | Path, data: Any) -> None:
 
 
 def write_parquet_atomic(path: str | Path, table: pa.Table) -> None:
-    _replace_from_temp(Path(path), lambda fh: pq.write_table(table, fh))
+    write_atomic(Path(path), lambda fh: pq.write_table(table, fh))

@@ -16,6 +16,8 @@
 
 from __future__ import annotations
 
+import contextlib
+
 import datetime as dt
 import logging
 import sys
@@ -222,10 +224,19 @@ def run_campaigns(
     """Run several campaigns' missing jobs on one cluster, longest first across all of them.
 
     A job that two campaigns share (the same scene) runs once; its row goes to each
-    campaign's store. ``max_lanes`` caps the fibres of one batched kernel call (1: none
+    campaign's store. Each results folder is held for the run (``StoreBusy`` if another
+    live run holds it). ``max_lanes`` caps the fibres of one batched kernel call (1: none
     batched; default ``fibrerun.simulation.MAX_LANES``). Returns each campaign's
     ``CampaignRun`` by name.
     """
+    with contextlib.ExitStack() as locks:
+        for root in dict.fromkeys(store.root.resolve() for _, store in campaigns):
+            locks.enter_context(ResultStore(root).lock())
+        return _run_locked(campaigns, workers=workers, scheduler=scheduler, force=force, progress=progress,
+                           batch_cost=batch_cost, max_lanes=max_lanes, say=say)
+
+
+def _run_locked(campaigns, *, workers, scheduler, force, progress, batch_cost, max_lanes, say) -> dict[str, CampaignRun]:
     from dask.distributed import as_completed
 
     reports: dict[str, CampaignRun] = {}

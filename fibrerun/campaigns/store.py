@@ -15,9 +15,13 @@ campaign's text and hash in the table metadata.
 
 from __future__ import annotations
 
+import datetime
 import json
+import os
+import socket
 import types
 import typing
+import warnings
 from collections import Counter
 from dataclasses import dataclass
 from pathlib import Path
@@ -26,6 +30,7 @@ from typing import Any
 import pandas as pd
 import pyarrow as pa
 import pyarrow.dataset as ds
+import pyarrow.parquet as pq
 from pydantic import BaseModel
 
 from fibrerun.io import write_parquet_atomic, write_text_atomic
@@ -33,8 +38,13 @@ from fibrerun.scenes.schema import Scene
 
 
 def _unwrap(annotation):
+    """The one type a field holds (a model, int, float, ...), or ``str`` where it may hold a
+    number or a word (``dt: 0.01 | auto``): such a setting is stored as written."""
     while typing.get_origin(annotation) in (typing.Union, types.UnionType, typing.Annotated):
-        annotation = next(a for a in typing.get_args(annotation) if a is not type(None))
+        args = [a for a in typing.get_args(annotation) if a is not type(None)]
+        if typing.get_origin(annotation) is not typing.Annotated and len(args) > 1:
+            return str
+        annotation = args[0]
     return annotation
 
 
@@ -56,6 +66,7 @@ def _scene_columns(model: type[BaseModel] = Scene, prefix: str = "") -> list[tup
 
 
 SCENE_COLUMNS = _scene_columns()
+_TEXT_COLUMNS = {key for key, kind in SCENE_COLUMNS if kind == pa.string()}
 
 UNITS = {
     "fibre.outer_radius": "m", "fibre.wall_density": "kg/m^3", "fibre.youngs_modulus": "Pa",
@@ -103,6 +114,8 @@ def scene_row(scene: Scene) -> dict[str, Any]:
             value = ",".join(value)
         elif isinstance(value, (list, dict)):
             value = json.dumps(value, sort_keys=True)
+        elif key in _TEXT_COLUMNS and isinstance(value, (int, float)):
+            value = repr(value)  # a number where a word may stand (dt: 0.01 | auto)
         row[key] = value
     return row
 
@@ -135,25 +148,133 @@ class ResultStore:
         table = pa.Table.from_pylist([full], schema=SCHEMA).replace_schema_metadata(metadata)
         write_parquet_atomic(self.results_dir / f"{row['job_id']}.parquet", table)
 
+    @property
+    def quarantine_dir(self) -> Path:
+        return self.root / "quarantine"
+
     def read(self) -> pd.DataFrame:
-        """All rows, one per job (an empty table with every column if nothing ran yet)."""
+        """All rows, one per job (an empty table with every column if nothing ran yet).
+
+        A result file that cannot be read as a row (truncated, corrupt, not Parquet) is moved
+        to ``quarantine/`` with a note of why, never deleted: its job then counts as not done
+        and runs again. Columns a file lacks (an older fibrerun's) read as missing.
+        """
         if not self.results_dir.is_dir():
             return SCHEMA.empty_table().to_pandas()
-        dataset = ds.dataset(self.results_dir, schema=SCHEMA, format="parquet", ignore_prefixes=[".", "_"])
-        return dataset.to_table().to_pandas()
+        try:  # the usual case, in one read
+            return ds.dataset(self.results_dir, schema=SCHEMA, format="parquet",
+                              ignore_prefixes=[".", "_"]).to_table().to_pandas()
+        except (pa.ArrowException, OSError):
+            pass
+        tables = [SCHEMA.empty_table()]
+        for path in sorted(self.results_dir.glob("*.parquet")):
+            if path.name.startswith((".", "_")):
+                continue
+            try:
+                table = pq.read_table(path)
+                tables.append(pa.table({name: table[name].cast(SCHEMA.field(name).type) if name in table.column_names
+                                        else pa.nulls(table.num_rows, SCHEMA.field(name).type) for name in SCHEMA.names},
+                                       schema=SCHEMA))
+            except (pa.ArrowException, OSError, KeyError) as exc:
+                self.quarantine(path, f"{type(exc).__name__}: {exc}")
+        return pa.concat_tables(tables).to_pandas()
+
+    def quarantine(self, path: Path, why: str) -> Path:
+        """Move an unreadable result file aside (``quarantine/<name>.<UTC time>``) with its reason."""
+        stamp = datetime.datetime.now(datetime.timezone.utc).strftime("%Y%m%dT%H%M%S.%fZ")
+        target = self.quarantine_dir / f"{path.name}.{stamp}"
+        target.parent.mkdir(parents=True, exist_ok=True)
+        os.replace(path, target)
+        write_text_atomic(target.with_name(target.name + ".why"), f"{path}\n{why}\n")
+        warnings.warn(f"{path}: unreadable ({why}); moved to {target}, its job will run again", QuarantineWarning,
+                      stacklevel=2)
+        return target
+
+    def quarantined(self) -> list[tuple[Path, str]]:
+        """The quarantined files, each with the reason it was moved."""
+        if not self.quarantine_dir.is_dir():
+            return []
+        return [(p, p.with_name(p.name + ".why").read_text(encoding="utf-8").splitlines()[-1])
+                for p in sorted(self.quarantine_dir.glob("*.parquet.*")) if not p.name.endswith(".why")]
 
     def ok_ids(self) -> set[str]:
         df = self.read()
         return set(df.loc[df["status"] == "ok", "job_id"])
 
+    def lock(self) -> StoreLock:
+        """Hold the folder for one campaign run (``with store.lock(): ...``)."""
+        return StoreLock(self.root / ".lock")
+
+
+class QuarantineWarning(UserWarning):
+    """A result file could not be read and was moved to quarantine/."""
+
+
+class StoreBusy(RuntimeError):
+    """Another live campaign run holds the results folder."""
+
+
+@dataclass
+class StoreLock:
+    """An exclusive claim on a results folder: a ``.lock`` file holding the holder's host, pid
+    and start time. A lock whose process is gone (same host) is stale and is taken over; any
+    other is refused with ``StoreBusy`` naming its holder."""
+
+    path: Path
+
+    def __enter__(self) -> StoreLock:
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        me = {"host": socket.gethostname(), "pid": os.getpid(),
+              "since": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds")}
+        for _ in range(2):
+            try:
+                fd = os.open(self.path, os.O_CREAT | os.O_EXCL | os.O_WRONLY)
+            except FileExistsError:
+                holder = self._holder()
+                if holder is not None and not self._stale(holder):
+                    raise StoreBusy(f"{self.path.parent} is in use by pid {holder['pid']} on {holder['host']} "
+                                    f"since {holder['since']} (delete {self.path} if that run is gone)") from None
+                self.path.unlink(missing_ok=True)  # stale, or half-written by a run killed as it started
+                continue
+            with os.fdopen(fd, "w") as fh:
+                json.dump(me, fh)
+            return self
+        raise StoreBusy(f"{self.path.parent}: another run claimed it at the same moment")
+
+    def __exit__(self, *exc) -> None:
+        self.path.unlink(missing_ok=True)
+
+    def _holder(self) -> dict | None:
+        try:
+            return json.loads(self.path.read_text(encoding="utf-8"))
+        except (OSError, ValueError):
+            return None
+
+    @staticmethod
+    def _stale(holder: dict) -> bool:
+        if holder.get("host") != socket.gethostname():
+            return False  # cannot tell from here
+        try:
+            os.kill(int(holder["pid"]), 0)
+        except ProcessLookupError:
+            return True
+        except PermissionError:
+            return False
+        return False
+
 
 def status_report(root: Path) -> str:
-    """Counts by status, each failure with its reason, and the total compute of a folder."""
-    df = ResultStore(Path(root)).read()
+    """Counts by status, each failure with its reason, quarantined files, and the total compute of a folder."""
+    store = ResultStore(Path(root))
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", QuarantineWarning)  # listed below instead
+        df = store.read()
     counts = Counter(df["status"])
     lines = [f"{root}: {len(df)} jobs: " + (", ".join(f"{n} {s}" for s, n in sorted(counts.items())) or "none")]
     for row in df[df["status"] != "ok"].itertuples():
         lines.append(f"  {row.status:<8} {row.trial} {row.params or ''} ({row.job_id}): {row.error}")
+    for path, why in store.quarantined():
+        lines.append(f"  quarantined {path}: {why}")
     lines.append(f"  compute: {df['wall_s'].sum():.1f} s of simulation, {int(df['element_steps'].fillna(0).sum()):.3e} element-steps, "
                  f"{df['compile_s'].sum():.1f} s compiling or loading kernels")
     return "\n".join(lines)

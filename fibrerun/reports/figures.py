@@ -7,7 +7,6 @@ check that a figure holds data. Lengths are in fibre lengths, time in t* = tG.
 
 from __future__ import annotations
 
-import os
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -19,6 +18,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from PIL import Image  # noqa: E402
 
+from fibrerun.io import write_atomic  # noqa: E402
 from fibrerun.observables import Jeffery, Orientation, TipOrbits, chain_axis_ratio  # noqa: E402
 from fibrerun.simulation import Trajectory  # noqa: E402
 
@@ -240,8 +240,6 @@ def tumble_animation(traj: Trajectory, t_from: float, t_to: float, path: Path, t
         frame = Image.fromarray(np.asarray(fig.canvas.buffer_rgba())[..., :3])
         images.append(frame.quantize(colors=64, method=Image.Quantize.FASTOCTREE))
     plt.close(fig)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.tmp")
-    images[0].save(tmp, format="GIF", save_all=True, append_images=images[1:], duration=83, loop=0)
-    os.replace(tmp, path)
+    write_atomic(path, lambda fh: images[0].save(fh, format="GIF", save_all=True, append_images=images[1:],
+                                                 duration=83, loop=0))
     return Plotted(path, len(idx) * traj.x.shape[1])

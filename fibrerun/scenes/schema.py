@@ -211,12 +211,21 @@ class Listing(_Strict):
     pi: Literal["exact", "listing"] = "exact"
 
 
+def default_integrator(effects: list[str]) -> dict:
+    """The integrator of a scene that names none: a stable scheme at a safe step."""
+    return {"scheme": "thesis" if "angular_correction" in effects else "li-bdf2", "dt": "auto"}
+
+
 class Scene(_Strict):
     """One simulation: fibre, fluid, start, effects, integrator, stop, what to record.
 
     ``motion``: ``chain`` (the bead-chain model), ``rigid`` (its rigid limit, 6 numbers of
     state, ``fibrerun.kernels.rigid``) or ``auto`` (rigid when the bending number is high
     enough, ``fibrerun.scenes.resolve.RIGID_B_343``).
+
+    Without an ``integrator`` section a scene runs ``default_integrator``: li-bdf2 (no
+    stability bound) at ``dt: auto``, or the thesis scheme at ``dt: auto`` where its effects
+    need it (the angular correction).
     """
 
     fibre: Fibre
@@ -229,6 +238,14 @@ class Scene(_Strict):
     record: Record | None = None
     guard: Guard = Guard()
     listing: Listing = Listing()
+
+    @model_validator(mode="before")
+    @classmethod
+    def _default_integrator(cls, data):
+        if isinstance(data, dict) and "integrator" not in data:
+            effects = data.get("effects", DEFAULT_EFFECTS)
+            return {**data, "integrator": default_integrator(effects if isinstance(effects, list) else [])}
+        return data
 
     @model_validator(mode="after")
     def _consistent(self) -> Scene:

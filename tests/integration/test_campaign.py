@@ -326,3 +326,50 @@ def test_scheme_override_runs_a_campaign_on_another_integrator(tmp_path, capsys)
     thesis = run_scene(load_scene({**BASE, "fibre": {**BASE["fibre"], "Re_p": 0.1}})).summary["t180"]
     assert df.loc[("stiff", 0.1), "t180"] == pytest.approx(thesis, rel=1e-3)
     assert main(["campaign", str(path), "--dt", "0.01"]) == 2
+
+
+def test_a_campaign_of_auto_steps_stores_the_setting_and_the_step_used(tmp_path):
+    path = write_campaign(tmp_path, {"name": "auto", "base": {**BASE, "integrator": {"dt": "auto"}},
+                                     "trials": {"implicit": {"integrator": {"scheme": "li-bdf2"}}, "explicit": {}}})
+    assert main(["campaign", str(path), "--results", str(tmp_path / "r"), "--workers", "1", "--no-progress"]) == 0
+    df = table(tmp_path / "r" / "auto").set_index("trial")
+    assert set(df["integrator.dt"]) == {"auto"} and (df["dt"] > 0).all() and set(df["status"]) == {"ok"}
+    assert df.loc["implicit", "dt"] > df.loc["explicit", "dt"]  # each scheme its own safe step
+
+
+def test_an_unreadable_result_file_is_quarantined_and_its_job_runs_again(tmp_path, capsys):
+    from fibrerun.campaigns.store import QuarantineWarning
+
+    path = write_campaign(tmp_path, SMALL)
+    root = tmp_path / "results"
+    assert main(["campaign", str(path), "--results", str(root), "--workers", "1", "--no-progress"]) == 0
+    broken = sorted((root / "small" / "results.parquet").glob("*.parquet"))[0]
+    broken.write_bytes(broken.read_bytes()[:100])  # truncated, as by a full disk
+    assert main(["status", str(root / "small")]) == 0
+    out = capsys.readouterr().out
+    assert "5 jobs" in out and f"quarantined {root / 'small' / 'quarantine' / broken.name}" in out
+    assert not broken.exists()
+    assert main(["campaign", str(path), "--results", str(root), "--workers", "1", "--no-progress"]) == 0
+    assert "(5 already done, 1 run)" in capsys.readouterr().out and len(table(root / "small")) == 6
+    kept = list((root / "small" / "quarantine").glob("*.parquet.*"))
+    assert len(kept) == 2 and any(p.read_bytes()[:4] == b"PAR1" for p in kept)  # the file, never deleted
+    broken.write_text("not parquet")
+    with pytest.warns(QuarantineWarning, match=broken.name):
+        assert main(["campaign", str(path), "--results", str(root), "--workers", "1", "--no-progress"]) == 0
+
+
+def test_a_folder_in_use_is_refused_and_a_stale_lock_is_taken_over(tmp_path, capsys):
+    import json
+    import socket
+
+    path = write_campaign(tmp_path, SMALL)
+    root = tmp_path / "results"
+    (root / "small").mkdir(parents=True)
+    lock = root / "small" / ".lock"
+    lock.write_text(json.dumps({"host": socket.gethostname(), "pid": os.getpid(), "since": "now"}))
+    assert main(["campaign", str(path), "--results", str(root), "--workers", "1", "--no-progress"]) == 2
+    assert f"in use by pid {os.getpid()}" in capsys.readouterr().err and not (root / "small" / "results.parquet").exists()
+    gone = subprocess.run([sys.executable, "-c", "import os; print(os.getpid())"], capture_output=True, text=True)
+    lock.write_text(json.dumps({"host": socket.gethostname(), "pid": int(gone.stdout), "since": "then"}))
+    assert main(["campaign", str(path), "--results", str(root), "--workers", "1", "--no-progress"]) == 0
+    assert len(table(root / "small")) == 6 and not lock.exists()

@@ -169,3 +169,13 @@ def test_any_mangled_scene_is_accepted_or_a_scene_error(key, sub, value):
         validate_scene(Located(data=data, source="fuzz.yaml"))
     except SceneError as err:
         assert str(err).startswith("fuzz.yaml")
+
+
+def test_a_scene_without_an_integrator_gets_a_stable_scheme_at_a_safe_step():
+    data = yaml.safe_load(GOOD)
+    del data["integrator"]
+    scene = validate_scene(Located(data=data, source="x.yaml"))
+    assert (scene.integrator.scheme, scene.integrator.dt) == ("li-bdf2", "auto")
+    data["effects"] = [*data["effects"], "angular_correction"]
+    scene = validate_scene(Located(data=data, source="x.yaml"))
+    assert (scene.integrator.scheme, scene.integrator.dt) == ("thesis", "auto")
