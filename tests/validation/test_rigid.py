@@ -37,8 +37,7 @@ def test_rigid_lag_is_analytic():
 
 def test_trial_3a_rigid():
     s = run_scene(load_scene(scene("rigid", n=60, k_el=2e6, re_p=0.15))).summary
-    assert s["TG"] == pytest.approx(266.70, rel=2e-4)  # the chain's period at k_el = 2e6
-    assert s["wall_s"] < 1.0
+    assert s["TG"] == pytest.approx(266.70, rel=2e-4)  # the chain's period at k_el = 2e6 (its speed: bench_effects.py)
 
 
 @pytest.mark.parametrize("k_el,n,kinks,effects,expected", [
@@ -56,7 +55,13 @@ def test_auto_motion(k_el, n, kinks, effects, expected):
     resolved = load_scene(data)
     model, reason = resolved.motion
     assert model == expected, reason
-    assert (resolved.bending_numbers["B_343"] >= RIGID_B_343) == (model == "rigid") or kinks or effects
+    stiff = resolved.bending_numbers["B_343"] >= RIGID_B_343
+    if kinks:
+        assert stiff and "kinked" in reason
+    elif effects:
+        assert stiff and "angular correction" in reason
+    else:
+        assert stiff == (model == "rigid") and f"{resolved.bending_numbers['B_343']:.3g}" in reason
 
 
 def test_rigid_with_angular_correction_is_refused():
