@@ -17,6 +17,7 @@ import numpy as np
 
 from fibrerun.observables import Orientation
 from fibrerun.reports import figures as figs
+from fibrerun.reports.compare import NOMINAL_ORDER, richardson
 from fibrerun.reports.document import Block, Figure, Heading, Paragraph, Table
 
 TRIAL = re.compile(r"^(?P<trial>[^/]+)/(?P<scheme>[^/]+)/(?P<knob>dt|tol)=(?P<value>.+)$")
@@ -70,7 +71,7 @@ def accuracy_section(results, fig_dir) -> tuple[list[Block], list[figs.Plotted]]
     for col, (trial, schemes) in enumerate(sorted(runs.items())):
         fine = schemes["ref"][0][2]
         coarse = next(r for k, _, r in schemes["li-bdf2"] if abs(k - 0.0025) < 1e-12)
-        reference = fine["TG"] + (fine["TG"] - coarse["TG"]) / 3.0
+        reference = richardson(coarse["TG"], fine["TG"], NOMINAL_ORDER["li-bdf2"])
         floor = abs(fine["TG"] - coarse["TG"]) / 3.0 / reference
         ref_orientation = Orientation().compute(results.trajectory(schemes["ref"][0][1]))
         for scheme in SCHEMES:

@@ -52,7 +52,7 @@ def richardson(coarse: float, fine: float, order: float) -> float:
     return fine + (fine - coarse) / (2.0**order - 1.0)
 
 
-def observed_order(v1: float, v2: float, v4: float) -> float:
+def three_step_order(v1: float, v2: float, v4: float) -> float:
     """log2 of the ratio of successive differences at dt, dt/2, dt/4 (nan if they change sign)."""
     d1, d2 = v1 - v2, v2 - v4
     return math.log2(d1 / d2) if d1 * d2 > 0 else math.nan
@@ -77,7 +77,7 @@ class Ladder:
         if len(values) < 2 or any(v is None or not math.isfinite(v) for v in values[-2:]) or not self.settles(key):
             return math.nan, math.nan, math.nan
         value = richardson(values[-2], values[-1], NOMINAL_ORDER[self.scheme])
-        order = observed_order(*values[-3:]) if len(values) >= 3 and None not in values[-3:] else math.nan
+        order = three_step_order(*values[-3:]) if len(values) >= 3 and None not in values[-3:] else math.nan
         return value, order, abs(value - values[-1])
 
     def settles(self, key: str) -> bool:
