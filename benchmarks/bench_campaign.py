@@ -36,7 +36,8 @@ def main() -> None:
     args = parser.parse_args()
 
     from fibrerun.campaigns import ResultStore, load_campaign, run_campaign
-    from fibrerun.simulation import BLOCK_MIN, run_scene, run_scenes
+    from fibrerun.simulation import run_scene, run_scenes
+    from fibrerun.simulation.batching import BLOCK_MIN
 
     with tempfile.TemporaryDirectory() as tmp:
         campaigns = {}

@@ -93,7 +93,7 @@ def main() -> None:
     parser.add_argument("--element-steps", type=float, default=3e7, help="work per timed run")
     parser.add_argument("--lanes", type=int, default=16, help="fibres in the batched runs")
     args = parser.parse_args()
-    from fibrerun.kernels.thesis import LANE_BLOCK
+    from fibrerun.kernels.layout import LANE_BLOCK
 
     exe = build_listing()
     print(f"# {os.uname().nodename}: {os.cpu_count()} cores; baseline: "

@@ -4,6 +4,7 @@
 - ``fibrerun campaign FILE [--dry-run] [--workers N] [--scheduler ADDRESS] [--out DIR] [--force]``
   runs a campaign on dask;
 - ``fibrerun status DIR`` summarises a results folder;
+- ``fibrerun warm [FILE ...]`` compiles the kernels the files need, ahead of their runs;
 - ``fibrerun report`` runs the thesis campaigns (what is not yet computed) and builds the report.
 
 Exit status: 0 all ok, 1 a run diverged or failed, 2 bad input, 130 interrupted.
@@ -17,69 +18,48 @@ import os
 import sys
 from pathlib import Path
 
+from fibrerun.physics.effects import SCHEMES
+
 EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT, EXIT_INTERRUPTED = 0, 1, 2, 130
 
-JSON_KEYS_FIRST = ("t90", "t180", "t270", "t360", "TG", "deflection_at_180", "max_deflection", "steps", "status", "wall_s", "compile_s")
+def _progress_bar(resolved):
+    """A bar towards t_end or the stop angle, whichever the run will reach first, with its
+    ETA; None when stderr is not a terminal."""
+    if not sys.stderr.isatty():
+        return None, lambda t, phi: None
+    from tqdm import tqdm
 
+    t_end, angle = resolved.t_end, resolved.scene.stop.angle_deg
+    start = resolved.scene.start.tilt_deg
+    bar = tqdm(total=1000, file=sys.stderr, dynamic_ncols=True, leave=False, unit="\u2030",
+               bar_format="{l_bar}{bar}| t* {postfix} [{elapsed}<{remaining}]")
 
-def _fmt(value, digits: int = 5) -> str:
-    """Numbers to ``digits`` significant figures; None and NaN as '-'."""
-    if value is None or (isinstance(value, float) and value != value):
-        return "-"
-    if isinstance(value, float):
-        return f"{value:.{digits}g}"
-    return str(value)
+    def update(t: float, phi: float) -> None:
+        done = max(t / t_end, (phi - start) / (angle - start) if angle and angle > start else 0.0)
+        bar.update(max(0, min(1000, int(1000 * done)) - bar.n))
+        bar.set_postfix_str(f"{t:.4g}, phi {phi:.1f} deg", refresh=False)
 
-
-def _time(value) -> str:
-    return "-" if value is None else f"{value:.4f}"
-
-
-def format_summary(summary: dict, source: str) -> str:
-    """The readable summary of one run."""
-    s = summary
-    lines = [
-        f"fibrerun {s['fibrerun_version']}  {source}  (scene {s['scene_hash']})",
-        f"  N = {s['N']}  k_el = {_fmt(s['k_el'])}  Re_p = {_fmt(s['Re_p'])}  a* = {_fmt(s['wall_ratio'])}"
-        f"  C_tr = {_fmt(s['C_tr'])}  C_rot = {_fmt(s['C_rot'])}  B(3.42) = {_fmt(s['B_342'])}  B(3.43) = {_fmt(s['B_343'])}",
-        f"  {s['motion_model']} model ({s['motion_reason']}), scheme {s['scheme']}, "
-        + (f"adaptive tol = {_fmt(s['adaptive_tol'])} ({s['steps_rejected']} steps rejected)" if s["adaptive_tol"]
-           else f"dt = {_fmt(s['dt'])}")
-        + f", {s['steps']} steps to t* = {_fmt(s['t_final'])} (stopped by {s['stop_reason']})",
-        "",
-        "  angle   t*        quadrant",
-    ]
-    for k, quadrant in enumerate(s["quadrant_times"]):
-        angle = 90 * (k + 1)
-        lines.append(f"  {angle:>4}   {_time(s.get(f't{angle}')):>9}  {_time(quadrant):>9}")
-    lines += [
-        "",
-        f"  TG = 2 (t360 - t180)      {_time(s['TG'])}",
-        f"  deflection at 180 deg     {_fmt(s['deflection_at_180'])} fibre lengths   (max {_fmt(s['max_deflection'])})",
-        f"  bond strain               {_fmt(s['strain_min'])} .. {_fmt(s['strain_max'])}",
-        f"  centroid lag              {_fmt(s['centroid_lag'])} fibre lengths",
-        f"  max relative speed        {_fmt(s['max_relative_speed'])} a_o G    (tip edge, x: {_fmt(s['max_tip_edge_slip_x'])})",
-        f"  max profile               {_fmt(s['max_profile_pct'])} % of the midpoint length",
-        "",
-        f"  status {s['status']}" + (f": {s['error']}" if s["error"] else ""),
-        f"  wall {s['wall_s']:.3f} s ({1e9 * s['wall_s'] / max(1, s['element_steps']):.1f} ns per element-step), "
-        f"compile/load {s['compile_s']:.2f} s",
-    ]
-    return "\n".join(lines)
+    return bar, update
 
 
 def _cmd_run(args) -> int:
+    from fibrerun.campaigns.provenance import provenance
     from fibrerun.io import write_json_atomic, write_parquet_atomic, write_text_atomic
-    from fibrerun.provenance import provenance
     from fibrerun.scenes import SceneError, load_scene
     from fibrerun.simulation import run_scene
+    from fibrerun.simulation.summary import format_summary
 
     try:
         resolved = load_scene(Path(args.scene))
     except SceneError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return EXIT_BAD_INPUT
-    result = run_scene(resolved)
+    bar, update = _progress_bar(resolved)
+    try:
+        result = run_scene(resolved, progress=update)
+    finally:
+        if bar is not None:
+            bar.close()
     summary = {**result.summary, **provenance()}
     if args.out:
         out = Path(args.out)
@@ -88,14 +68,15 @@ def _cmd_run(args) -> int:
         if result.trajectory is not None:
             write_parquet_atomic(out / "trajectory.parquet", result.trajectory.to_table({"scene_hash": resolved.hash}))
     if args.json:
-        ordered = {k: summary[k] for k in JSON_KEYS_FIRST} | summary
-        print(json.dumps(ordered, allow_nan=False))
+        print(json.dumps(summary, allow_nan=False))
     else:
         print(format_summary(summary, args.scene))
     return EXIT_OK if result.status == "ok" else EXIT_FAILED
 
 
 def _job_table(jobs, df=None) -> str:
+    from fibrerun.simulation.summary import format_number as _fmt
+
     """One line per job: trial, swept values, groups, and results where there are some."""
     rows = []
     by_id = {} if df is None else {r["job_id"]: r for r in df.to_dict("records")}
@@ -136,8 +117,8 @@ def _cmd_campaign(args) -> int:
             overridden = [c.with_integrator(args.scheme, _dt_value(args.dt)) for c in campaigns]
             for (campaign, kept), original in zip(overridden, campaigns):
                 if kept:
-                    print(f"{original.name}: {', '.join(kept)} kept on the thesis scheme (angular correction)",
-                          file=sys.stderr)
+                    print(f"{original.name}: {', '.join(kept)} kept on their own integrator ({args.scheme} cannot "
+                          f"run their effects)", file=sys.stderr)
             campaigns = [c for c, _ in overridden]
     except SceneError as exc:
         print(f"error: {exc}", file=sys.stderr)
@@ -174,6 +155,50 @@ def _cmd_campaign(args) -> int:
         print("interrupted: finished jobs are saved; run again to resume", file=sys.stderr)
         return EXIT_INTERRUPTED
     return EXIT_OK if ok else EXIT_FAILED
+
+
+def _warm_sources(paths: list[str]) -> list[tuple[dict, bool]]:
+    """(scene, batched) pairs for the kernels the files need: a scene file's own kernel, and
+    each distinct kernel a campaign's tasks will run."""
+    from fibrerun.campaigns.execute import batches, kernel_representatives
+    from fibrerun.campaigns.spec import load_campaign
+    from fibrerun.scenes import load_scene
+    from fibrerun.scenes.yamlio import load_yaml_file
+
+    pairs = []
+    for path in paths:
+        data = load_yaml_file(path).data
+        if isinstance(data, dict) and "fibre" in data:
+            pairs.append((load_scene(Path(path)).scene.model_dump(mode="json"), False))
+        else:
+            campaign = load_campaign(path)
+            pairs += kernel_representatives(batches(list(campaign.jobs), 2.0e7, os.cpu_count() or 1))
+    return pairs
+
+
+def _cmd_warm(args) -> int:
+    from fibrerun.scenes import SceneError, load_scene
+    from fibrerun.simulation import compile_kernel, kernel_key
+    from fibrerun.simulation.schemes import scheme_of
+
+    paths = args.files or sorted(str(p) for p in [*Path("campaigns").glob("*.yaml"), *Path("campaigns/scenes").glob("*.yaml")])
+    try:
+        pairs = _warm_sources(paths)
+    except SceneError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    seen, total = set(), 0.0
+    for scene, batched in pairs:
+        resolved = load_scene(scene)
+        key = kernel_key(resolved, batched)
+        if key in seen:
+            continue
+        seen.add(key)
+        seconds = compile_kernel(resolved, batched)
+        total += seconds
+        print(f"{seconds:6.2f} s  {scheme_of(resolved).describe(key)}")
+    print(f"{len(seen)} kernels compiled or loaded in {total:.1f} s, for {len(paths)} files")
+    return EXIT_OK
 
 
 def _dt_value(text: str | None) -> float | str | None:
@@ -230,7 +255,7 @@ def build_parser() -> argparse.ArgumentParser:
     camp.add_argument("--scheduler", metavar="ADDRESS", help="run on an existing dask cluster instead")
     camp.add_argument("--out", metavar="DIR", help="results folder of a single campaign (default: RESULTS/<campaign name>)")
     camp.add_argument("--results", default="results", metavar="ROOT", help="results root, one folder per campaign")
-    camp.add_argument("--scheme", choices=["thesis", "li-euler", "li-bdf2"],
+    camp.add_argument("--scheme", choices=SCHEMES,
                       help="run every job with this integrator (where its effects allow); results in <name>.<scheme>")
     camp.add_argument("--dt", metavar="DT", help="with --scheme: the time step (a number or auto)")
     camp.add_argument("--force", action="store_true", help="rerun jobs that already have an ok row")
@@ -240,6 +265,9 @@ def build_parser() -> argparse.ArgumentParser:
     camp.add_argument("--max-lanes", type=int, default=None, metavar="B",
                       help="most fibres advanced together by one kernel call (default 16; 1: none)")
     camp.set_defaults(handler=_cmd_campaign)
+    warm = sub.add_parser("warm", help="compile the kernels that scene and campaign files need (make setup runs it)")
+    warm.add_argument("files", nargs="*", help="scene or campaign files (default: campaigns/*.yaml, campaigns/scenes/*.yaml)")
+    warm.set_defaults(handler=_cmd_warm)
     status = sub.add_parser("status", help="summarise a campaign's results folder")
     status.add_argument("dir", help="results folder")
     status.set_defaults(handler=_cmd_status)

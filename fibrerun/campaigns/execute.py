@@ -3,7 +3,7 @@
 - Kernels are compiled once in the client before any job starts, then loaded by the workers
   (a LocalCluster's all at once, since they share the client's cache; an external cluster's
   one at a time, since they may compile into a shared folder), so no two compile at once.
-- Jobs that the thesis scheme can advance together (same N, dt, effects: ``lane_key``) go
+- Jobs that the thesis scheme can advance together (same N, dt, effects: ``batch_key``) go
   to one task as one batched kernel, up to ``MAX_LANES`` fibres; other jobs shorter than
   ``batch_cost`` are grouped so that each task outlasts the scheduler's overhead; groups are
   split while there are fewer tasks than workers; tasks go longest first (estimated
@@ -41,7 +41,7 @@ def _now() -> dt.datetime:
 
 def _job_row(job_id: str, trial: str, run, started: dt.datetime | None = None) -> dict[str, Any]:
     """Run one job through ``run`` (a callable giving its RunResult) into a result row."""
-    from fibrerun.provenance import provenance
+    from fibrerun.campaigns.provenance import provenance
 
     started = started or _now()
     row: dict[str, Any] = {"job_id": job_id, "trial": trial}
@@ -101,14 +101,14 @@ def warm_kernels(scenes: list[tuple[dict, bool]]) -> float:
 
 
 def batches(jobs: list[Job], batch_cost: float, workers: int = 1, max_lanes: int | None = None) -> list[list[Job]]:
-    """Tasks, longest first: fibres of one lane key together (``lane_groups``), the other
+    """Tasks, longest first: fibres of one batch key together (``lane_groups``), the other
     jobs alone, or packed into groups of about ``batch_cost`` when cheaper than that; then
     groups are split while there are fewer tasks than workers (``spread``)."""
-    from fibrerun.simulation import lane_key
+    from fibrerun.simulation import batch_key
 
     by_key: dict[tuple, list[Job]] = {}
     for job in jobs:
-        key = lane_key(job.resolved) if max_lanes != 1 else None
+        key = batch_key(job.resolved) if max_lanes != 1 else None
         by_key.setdefault(key or ("alone", job.id), []).append(job)
     groups: list[list[Job]] = []
     singles: list[Job] = []
@@ -132,7 +132,7 @@ def batches(jobs: list[Job], batch_cost: float, workers: int = 1, max_lanes: int
 
 
 def lane_groups(jobs: list[Job], max_lanes: int | None = None) -> list[list[Job]]:
-    """Jobs of one lane key in batches of similar length, as few as ``max_lanes`` (default
+    """Jobs of one batch key in batches of similar length, as few as ``max_lanes`` (default
     ``MAX_LANES``) allows."""
     from fibrerun.simulation import MAX_LANES
 
@@ -164,24 +164,20 @@ def _split(ordered: list[Job], count: int) -> list[list[Job]]:
 
 
 def kernel_representatives(groups: list[list[Job]], max_lanes: int | None = None) -> list[tuple[dict, bool]]:
-    """One (scene, batched) pair per distinct compiled kernel among the tasks: ``batched``
-    where ``run_scenes`` (with ``max_lanes``) will give a job's lane key a block (the block
-    kernel is compiled for its N)."""
-    from fibrerun.simulation import MAX_LANES, batched_block, lane_blocks, lane_key
+    """One (scene, batched) pair per distinct compiled kernel among the tasks, by the
+    schemes' own ``kernel_key``: ``batched`` where ``run_scenes`` (with ``max_lanes``) will
+    give a job's batch key a block (the block kernel is compiled for its N)."""
+    from fibrerun.simulation import MAX_LANES, batch_key, batched_block, kernel_key, lane_blocks
 
     width = max_lanes or MAX_LANES
-
     seen: dict[tuple, tuple[dict, bool]] = {}
     for group in groups:
-        sharing = Counter(lane_key(job.resolved) for job in group)
+        sharing = Counter(batch_key(job.resolved) for job in group)
         for job in group:
-            scene = job.resolved.scene
-            key_of_lanes = lane_key(job.resolved)
-            batched = key_of_lanes is not None and any(batched_block(size, width)
-                                                       for size in lane_blocks(sharing[key_of_lanes], width))
-            key = (frozenset(scene.effects), scene.integrator.scheme, scene.integrator.tridiagonal, job.resolved.rigid,
-                   job.resolved.adaptive, job.resolved.elements if batched else None)
-            seen.setdefault(key, (scene.model_dump(mode="json"), batched))
+            key_of_batch = batch_key(job.resolved)
+            batched = key_of_batch is not None and any(batched_block(size, width)
+                                                       for size in lane_blocks(sharing[key_of_batch], width))
+            seen.setdefault(kernel_key(job.resolved, batched), (job.resolved.scene.model_dump(mode="json"), batched))
     return list(seen.values())
 
 

@@ -30,6 +30,7 @@ from typing import Any
 
 import numpy as np
 
+from fibrerun.physics.effects import cost_factor, scheme_conflict
 from fibrerun.scenes.resolve import ResolvedScene, resolve_scene, validate_scene
 from fibrerun.scenes.yamlio import Located, SceneError, load_yaml_file
 
@@ -53,9 +54,10 @@ class Job:
                                        for k, v in self.params.items())])
 
     @property
-    def cost(self) -> int:
-        """Estimated element-steps, for ordering and batching."""
-        return self.resolved.estimated_steps * self.resolved.elements
+    def cost(self) -> float:
+        """Estimated element-steps, weighed by the effects' cost (``fibrerun.physics.effects``),
+        for ordering and batching."""
+        return self.resolved.estimated_steps * self.resolved.elements * cost_factor(self.resolved.scene.effects)
 
 
 @dataclass(frozen=True)
@@ -73,13 +75,14 @@ class Campaign:
     def with_integrator(self, scheme: str, dt: float | str | None = None) -> tuple[Campaign, list[str]]:
         """The campaign with every job's integrator set to ``scheme`` (and ``dt``, if given),
         named ``<name>.<scheme>``; returns it and the trials kept on their own integrator
-        because only the thesis scheme has their effects (the angular correction). The
-        listing's tridiagonal routine is the thesis scheme's no-slip solve: on an implicit
-        scheme the no-slip condition holds exactly, so such a job moves with an exact solve."""
+        because ``scheme`` cannot run their effects (``fibrerun.physics.effects``: the angular
+        correction is the thesis scheme's). The listing's tridiagonal routine is the thesis
+        scheme's no-slip solve: on an implicit scheme the no-slip condition holds exactly, so
+        such a job moves with an exact solve."""
         jobs, kept = [], []
         for job in self.jobs:
             scene = job.resolved.scene.model_dump(mode="json")
-            if scheme != "thesis" and "angular_correction" in scene["effects"]:
+            if scheme_conflict(scheme, job.resolved.plan.motion == "rigid", scene["effects"]):
                 jobs.append(job)
                 kept.append(job.trial)
                 continue

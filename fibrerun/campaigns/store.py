@@ -7,10 +7,10 @@ Layout of a results folder::
     DIR/campaign.yaml                      the campaign file as run
 
 Every file is written by the client alone, atomically (a ``.name.tmp`` then ``os.replace``;
-readers skip names starting with ``.`` or ``_``), with one explicit Arrow schema: scene
-parameters as dotted columns, the dimensionless groups, the observables of
-``fibrerun run --json``, run facts and provenance; units in the field metadata, the
-campaign's text and hash in the table metadata.
+readers skip names starting with ``.`` or ``_``), with one explicit Arrow schema made from the typed fields: the job, the scene's parameters as
+dotted columns, the run's summary (``fibrerun.simulation.summary.SUMMARY``), provenance;
+units in the field metadata, the campaign's text and hash in the table metadata. A row with
+a key the schema does not have is refused (``UnknownKeys``), never silently cut.
 """
 
 from __future__ import annotations
@@ -33,8 +33,10 @@ import pyarrow.dataset as ds
 import pyarrow.parquet as pq
 from pydantic import BaseModel
 
+from fibrerun.campaigns.provenance import PROVENANCE
 from fibrerun.io import write_parquet_atomic, write_text_atomic
 from fibrerun.scenes.schema import Scene
+from fibrerun.simulation.summary import SUMMARY, Field, UnknownKeys
 
 
 def _unwrap(annotation):
@@ -68,36 +70,34 @@ def _scene_columns(model: type[BaseModel] = Scene, prefix: str = "") -> list[tup
 SCENE_COLUMNS = _scene_columns()
 _TEXT_COLUMNS = {key for key, kind in SCENE_COLUMNS if kind == pa.string()}
 
-UNITS = {
+SCENE_UNITS = {
     "fibre.outer_radius": "m", "fibre.wall_density": "kg/m^3", "fibre.youngs_modulus": "Pa",
+    "fibre.bending_stiffness": "N m^2", "fibre.diameter": "m", "fibre.wall_thickness": "m", "fibre.coarseness": "kg/m",
     "fluid.viscosity": "Pa s", "fluid.density": "kg/m^3", "fluid.shear_rate": "1/s",
-    "start.tilt_deg": "deg", "integrator.dt": "t*", "stop.angle_deg": "deg", "stop.t_end": "t*", "record.every": "t*",
-    **{f"t{a}": "t*" for a in range(90, 721, 90)}, "TG": "t*", "t_final": "t*",
-    "deflection_at_180": "fibre lengths", "max_deflection": "fibre lengths", "centroid_lag": "fibre lengths",
-    "max_relative_speed": "a_o G", "max_tip_edge_slip_x": "a_o G", "max_profile_pct": "% of fibre length", "strain_min": "1", "strain_max": "1",
-    "quadrant_times": "t*", "deflection_at_crossings": "fibre lengths", "dt": "t*", "stable_dt": "t*",
-    "adaptive_tol": "fibre lengths", "wall_s": "s (a batched fibre's share of its batch)", "compile_s": "s", "element_steps": "element-steps",
-    "lanes": "fibres advanced together",
+    "start.tilt_deg": "deg", "integrator.dt": "t* (or auto)", "stop.angle_deg": "deg", "stop.t_end": "t*",
+    "record.every": "t*",
 }
 
-_F, _I, _S = pa.float64(), pa.int64(), pa.string()
+JOB: tuple[Field, ...] = (
+    Field("campaign", pa.string()), Field("trial", pa.string()), Field("job_id", pa.string(), None, "the scene hash"),
+    Field("status", pa.string(), None, "ok, diverged, or failed (the job raised: see error)"),
+    Field("error", pa.string()), Field("params", pa.string(), None, "the swept values, key=value"),
+)
 _TS = pa.timestamp("us", tz="UTC")
-COLUMNS: list[tuple[str, pa.DataType]] = [
-    ("campaign", _S), ("trial", _S), ("job_id", _S), ("status", _S), ("error", _S), ("params", _S),
-    *SCENE_COLUMNS,
-    ("N", _I), ("k_el", _F), ("Re_p", _F), ("wall_ratio", _F), ("density_ratio", _F),
-    ("C_tr", _F), ("C_rot", _F), ("k_s", _F), ("k_b", _F), ("B_342", _F), ("B_343", _F),
-    ("t90", _F), ("t180", _F), ("t270", _F), ("t360", _F), ("t450", _F), ("t540", _F), ("t630", _F), ("t720", _F),
-    ("TG", _F), ("quadrant_times", pa.list_(_F)),
-    ("deflection_at_180", _F), ("deflection_at_crossings", pa.list_(_F)), ("max_deflection", _F), ("max_relative_speed", _F),
-    ("max_tip_edge_slip_x", _F), ("max_profile_pct", _F),
-    ("strain_min", _F), ("strain_max", _F), ("centroid_lag", _F), ("t_final", _F), ("stop_reason", _S),
-    ("scheme", _S), ("motion_model", _S), ("motion_reason", _S), ("dt", _F), ("adaptive_tol", _F), ("stable_dt", _F),
-    ("steps", _I), ("steps_rejected", _I), ("element_steps", _I), ("wall_s", _F), ("compile_s", _F), ("lanes", _I),
-    ("fibrerun_version", _S), ("model_version", _S), ("fibrerun_commit", _S), ("numba_version", _S), ("numpy_version", _S),
-    ("python_version", _S), ("platform", _S), ("host", _S), ("started_at", _TS), ("finished_at", _TS),
-]
-SCHEMA = pa.schema([pa.field(n, t, metadata={"unit": UNITS[n]} if n in UNITS else None) for n, t in COLUMNS])
+TIMES: tuple[Field, ...] = (Field("started_at", _TS, "UTC"), Field("finished_at", _TS, "UTC"))
+
+
+def _row_fields() -> tuple[Field, ...]:
+    """A result row: the job, the scene as dotted columns, the run's summary, provenance, times."""
+    fields = [*JOB, *(Field(key, kind, SCENE_UNITS.get(key)) for key, kind in SCENE_COLUMNS)]
+    for field in (*SUMMARY, *PROVENANCE, *TIMES):
+        if field.name not in {f.name for f in fields}:
+            fields.append(field)
+    return tuple(fields)
+
+
+FIELDS = _row_fields()
+SCHEMA = pa.schema([f.arrow() for f in FIELDS])
 OBSERVABLES = ("t90", "t180", "t270", "t360", "TG", "deflection_at_180", "max_deflection", "max_relative_speed",
                "max_tip_edge_slip_x", "max_profile_pct", "strain_min", "strain_max", "centroid_lag")
 
@@ -144,6 +144,10 @@ class ResultStore:
         """Write one job's row (and frames) atomically; replaces an earlier row of that job."""
         if trajectory is not None:
             write_parquet_atomic(self.trajectories_dir / f"{row['job_id']}.parquet", trajectory)
+        unknown = set(row) - set(SCHEMA.names)
+        if unknown:
+            raise UnknownKeys(f"the result row of job {row.get('job_id')} has keys the store does not know: "
+                              f"{sorted(unknown)} (add them to fibrerun.simulation.summary.SUMMARY)")
         full = {name: row.get(name) for name in SCHEMA.names}
         table = pa.Table.from_pylist([full], schema=SCHEMA).replace_schema_metadata(metadata)
         write_parquet_atomic(self.results_dir / f"{row['job_id']}.parquet", table)

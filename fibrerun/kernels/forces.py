@@ -17,22 +17,23 @@ after bond j. The loops are then plain and vectorise, for one fibre or many.
 
 from __future__ import annotations
 
-from fibrerun._jit import inlined_kernel, kernel
+from fibrerun._jit import inlined_kernel
+from fibrerun.kernels.bonds import bending_torque, element_drag, spring_force
 from fibrerun.kernels.geometry import unit_normal
 
 
 @inlined_kernel
 def bond_force(j, xl, xr, yl, yr, tl, tr, ks, kb, nx, ny, fx, fy, tb, stretching, bending):
     """Bond j: unit normal n (Eq. 2.10), spring force vector ``F^s n`` with
-    ``F^s = -k_s (l - 2)`` (2.9), bending torque ``k_b (theta_r - theta_l)`` (2.12).
+    ``F^s = -k_s (l - 2)`` (2.9), bending torque ``k_b (theta_r - theta_l)`` (2.12) (``fibrerun.kernels.bonds``).
     ``fx``, ``fy``, ``tb`` are left alone when their effect is off."""
     nx[j], ny[j], r = unit_normal(xr[j] - xl[j], yr[j] - yl[j])
     if stretching:
-        f = -ks[j] * (r - 2.0)
+        f = spring_force(ks[j], r)
         fx[j] = nx[j] * f
         fy[j] = ny[j] * f
     if bending:
-        tb[j] = kb[j] * (tr[j] - tl[j])
+        tb[j] = bending_torque(kb[j], tl[j], tr[j])
 
 
 @inlined_kernel
@@ -59,9 +60,10 @@ def explicit_velocity(i, y, u, v, w, u0, v0, w0, fxl, fxr, fyl, fyr, tbl, tbr, d
     ay = -(fyr[i] - fyl[i])
     aw = tbr[i] - tbl[i]
     if drag:
-        ax -= drag_t * (u[i] - y[i])
-        ay -= drag_t * v[i]
-        aw -= drag_r * (w[i] + 0.5)
+        dx, dy, dw = element_drag(u[i], v[i], w[i], y[i], drag_t, drag_r)
+        ax += dx
+        ay += dy
+        aw += dw
     u[i] += ax * dt_ctr[i]
     v[i] += ay * dt_ctr[i]
     w[i] += aw * dt_crot[i]

@@ -32,14 +32,28 @@ import numpy as np
 
 from fibrerun._jit import kernel
 from fibrerun.kernels.banded import band_add, solve_banded
+from fibrerun.kernels.bonds import bending_torque, contact_row, spring_force, spring_stiffness
 from fibrerun.kernels.geometry import bond_frames
+from fibrerun.kernels.layout import (
+    HISTORY_STEPS,
+    LI_CLEN,
+    LI_CX,
+    LI_CY,
+    LI_LENGTH,
+    LI_NX,
+    LI_NY,
+    LI_PX,
+    LI_PY,
+    LI_THS,
+    LI_XS,
+    LI_YS,
+    ORIENT_H,
+    ORIENT_T,
+    REJECTED,
+    STEPS,
+)
 from fibrerun.kernels.stepping import DIVERGED, RUNNING, after_step
-from fibrerun.kernels.thesis import LENGTH, NX, NY
 
-# Work rows used here beyond the thesis scheme's: predicted positions and angles, and the
-# frames of the predicted end-of-step positions, about which the no-slip condition is linearised.
-XS, YS, THS, CX, CY, CLEN = 7, 8, 9, 10, 11, 12
-PX, PY = 3, 4  # predicted end-of-step positions (rows the thesis scheme uses for forces)
 SINGULAR = 3.0  # failure quantity: the linear system could not be solved
 
 
@@ -57,18 +71,21 @@ def system_size(elements: int, inextensible: bool) -> int:
 
 
 @functools.cache
-def make_implicit_advance(bdf2: bool, drag: bool, inertia: bool, stretching: bool, inextensible: bool,
-                          bending: bool, no_slip: bool, adaptive: bool = False):
-    """Compile a linearly implicit advance kernel for one combination of effects (same
-    signature and return codes as ``make_thesis_advance``).
+def make_implicit_advance(bdf2: bool, effects, adaptive: bool = False):
+    """Compile a linearly implicit advance kernel for one combination of ``effects`` (an
+    ``EffectFlags``; all but the angular correction act here). It takes ``(state, history,
+    ks, kb, alpha, npi, work, system, c, orient, counters, crossing_t, crossing_defl,
+    extremes, failure, n_steps, t_stop)`` and returns the codes of ``make_thesis_advance``.
 
     With ``adaptive`` (li-euler only) the step size is controlled by step doubling: one step
     of h against two of h/2; the difference estimates the local error of the finer result,
     which is accepted, extrapolated (2 fine - coarse, second order), when the difference in
     positions is below ``c.tol`` fibre lengths. The kernel then advances to ``t_stop``;
-    ``counters[3]`` counts rejected steps and ``orient[2]``, ``orient[3]`` hold t and the
-    next h.
+    ``counters[REJECTED]`` counts rejected steps and ``orient[ORIENT_T]``, ``orient[ORIENT_H]``
+    hold t and the next h.
     """
+    drag, inertia, stretching = effects.drag, effects.inertia, effects.stretching
+    inextensible, bending, no_slip = effects.inextensible, effects.bending, effects.no_slip
     S = stride(inextensible)
     KL = S + 2
     WIDTH = 3 * KL + 1
@@ -81,9 +98,10 @@ def make_implicit_advance(bdf2: bool, drag: bool, inertia: bool, stretching: boo
         nu = S * n - (S - 3)
         ab = system[:nu * WIDTH].reshape((nu, WIDTH))
         rhs = system[nu * WIDTH:nu * (WIDTH + 1)]
-        nx, ny, length = work[NX], work[NY], work[LENGTH]
-        xs, ys, ths = work[XS], work[YS], work[THS]
-        cx, cy, clen = work[CX], work[CY], work[CLEN]
+        nx, ny, length = work[LI_NX], work[LI_NY], work[LI_LENGTH]
+        xs, ys, ths = work[LI_XS], work[LI_YS], work[LI_THS]
+        px, py = work[LI_PX], work[LI_PY]
+        cx, cy, clen = work[LI_CX], work[LI_CY], work[LI_CLEN]
         dt_ = c.drag_t if drag else 0.0
         dr_ = c.drag_r if drag else 0.0
 
@@ -103,9 +121,9 @@ def make_implicit_advance(bdf2: bool, drag: bool, inertia: bool, stretching: boo
             bond_frames(xs[:n], ys[:n], nx, ny, length)
             if second_order:  # the predicted end of the step, for the no-slip frames
                 for i in range(n):
-                    work[PX, i] = 2.0 * x[i] - history[0, i]
-                    work[PY, i] = 2.0 * y[i] - history[1, i]
-                bond_frames(work[PX, :n], work[PY, :n], cx, cy, clen)
+                    px[i] = 2.0 * x[i] - history[0, i]
+                    py[i] = 2.0 * y[i] - history[1, i]
+                bond_frames(px[:n], py[:n], cx, cy, clen)
             else:
                 bond_frames(x, y, cx, cy, clen)
             ab[:, :] = 0.0
@@ -136,13 +154,12 @@ def make_implicit_advance(bdf2: bool, drag: bool, inertia: bool, stretching: boo
                 ex, ey = nx[k], ny[k]
                 if stretching:
                     ell = length[k]
-                    fs = -ks[k] * (ell - 2.0)  # force on element k along n; minus that on k-1
+                    fs = spring_force(ks[k], ell)  # on element k along n; minus that on k-1
                     rhs[bb] += fs * ex
                     rhs[bb + 1] += fs * ey
                     rhs[a] -= fs * ex
                     rhs[a + 1] -= fs * ey
-                    s_nn = ks[k]
-                    s_tt = ks[k] * (ell - 2.0) / ell
+                    s_nn, s_tt = spring_stiffness(ks[k], ell)
                     sxx = hh * (s_tt + (s_nn - s_tt) * ex * ex)
                     sxy = hh * (s_nn - s_tt) * ex * ey
                     syy = hh * (s_tt + (s_nn - s_tt) * ey * ey)
@@ -156,7 +173,7 @@ def make_implicit_advance(bdf2: bool, drag: bool, inertia: bool, stretching: boo
                         band_add(ab, KL, r0 + 1, bb, -sign * sxy)
                         band_add(ab, KL, r0 + 1, bb + 1, -sign * syy)
                 if bending:
-                    tq = kb[k] * (ths[k] - ths[k - 1])
+                    tq = bending_torque(kb[k], ths[k - 1], ths[k])
                     rhs[a + 2] += tq
                     rhs[bb + 2] -= tq
                     g = hh * kb[k]
@@ -166,8 +183,8 @@ def make_implicit_advance(bdf2: bool, drag: bool, inertia: bool, stretching: boo
                     band_add(ab, KL, bb + 2, bb + 2, g)
                 f = a + 3
                 if no_slip:
-                    qx, qy = cx[k], cy[k]
-                    for col, val in ((a, -qy), (a + 1, qx), (a + 2, 1.0), (bb, qy), (bb + 1, -qx), (bb + 2, 1.0)):
+                    g0, g1, g2, g3, g4, g5 = contact_row(cx[k], cy[k])
+                    for col, val in ((a, g0), (a + 1, g1), (a + 2, g2), (bb, g3), (bb + 1, g4), (bb + 2, g5)):
                         band_add(ab, KL, col, f, val)
                         band_add(ab, KL, f, col, val)
                     rhs[f] = 0.0
@@ -190,12 +207,12 @@ def make_implicit_advance(bdf2: bool, drag: bool, inertia: bool, stretching: boo
                 x[i] = xs[i] + hh * u[i]
                 y[i] = ys[i] + hh * v[i]
                 theta[i] = ths[i] + hh * w[i]
-            counters[2] += 1
+            counters[HISTORY_STEPS] += 1
             return True
 
         def fail_singular(t):
             failure[0] = t
-            failure[1] = counters[0] + 1
+            failure[1] = counters[STEPS] + 1
             failure[2] = 0.0
             failure[3] = 0.0
             failure[4] = SINGULAR
@@ -203,9 +220,9 @@ def make_implicit_advance(bdf2: bool, drag: bool, inertia: bool, stretching: boo
 
         if not adaptive:
             for _ in range(n_steps):
-                if not one_step(c.dt, bdf2 and counters[2] > 0):
-                    return fail_singular((counters[0] + 1) * c.dt)
-                code = after_step(x, y, theta, u, v, w, (counters[0] + 1) * c.dt, c.dt, c, orient, counters,
+                if not one_step(c.dt, bdf2 and counters[HISTORY_STEPS] > 0):
+                    return fail_singular((counters[STEPS] + 1) * c.dt)
+                code = after_step(x, y, theta, u, v, w, (counters[STEPS] + 1) * c.dt, c.dt, c, orient, counters,
                                   crossing_t, crossing_defl, extremes, failure)
                 if code != RUNNING:
                     return code
@@ -215,8 +232,8 @@ def make_implicit_advance(bdf2: bool, drag: bool, inertia: bool, stretching: boo
         coarse = np.empty_like(state)
         alpha0 = np.empty_like(alpha)
         npi0 = np.empty_like(npi)
-        t = orient[2]
-        h = orient[3]
+        t = orient[ORIENT_T]
+        h = orient[ORIENT_H]
         scale = 1.0 / (c.tol * 2.0 * n)
         while t < t_stop - 1e-12 * max(1.0, t_stop):
             h = min(h, t_stop - t)
@@ -240,20 +257,20 @@ def make_implicit_advance(bdf2: bool, drag: bool, inertia: bool, stretching: boo
                     for i in range(n):
                         state[r, i] = 2.0 * state[r, i] - coarse[r, i]
                 t += h
-                orient[2] = t
+                orient[ORIENT_T] = t
                 code = after_step(x, y, theta, u, v, w, t, h, c, orient, counters, crossing_t, crossing_defl,
                                   extremes, failure)
                 h *= min(4.0, 0.9 / np.sqrt(max(err, 1e-16)))
-                orient[3] = h
+                orient[ORIENT_H] = h
                 if code != RUNNING:
                     return code
             else:
                 state[:, :] = start
                 alpha[:] = alpha0
                 npi[:] = npi0
-                counters[3] += 1
+                counters[REJECTED] += 1
                 h *= max(0.2, 0.9 / np.sqrt(err))
-                orient[3] = h
+                orient[ORIENT_H] = h
                 if h < 1e-12:
                     return fail_singular(t)
         return RUNNING

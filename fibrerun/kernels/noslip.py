@@ -17,6 +17,7 @@ take aligned arrays (see ``fibrerun.kernels``).
 from __future__ import annotations
 
 from fibrerun._jit import inlined_kernel, kernel
+from fibrerun.kernels.bonds import slip_rate
 
 
 @inlined_kernel
@@ -28,7 +29,7 @@ def noslip_row(j, ul, ur, vl, vr, wl, wr, nxp, nxb, nyp, nyb, inv_ctr, inv_crot,
     The matrix is symmetric, ``sup[j] = sub[j+1]`` to the last bit (the same products), so
     only ``sub`` is written: the solver reads ``sup`` as ``sub`` shifted by one row.
     """
-    rhs[j] = -((ur[j] - ul[j]) * nyb[j] - nxb[j] * (vr[j] - vl[j]) + (wr[j] + wl[j]))
+    rhs[j] = -slip_rate(ul[j], vl[j], wl[j], ur[j], vr[j], wr[j], nxb[j], nyb[j])
     diag[j] = -2.0 * (nxb[j] * nxb[j] + nyb[j] * nyb[j]) * inv_ctr[j] - 2.0 * inv_crot[j]
     sub[j] = (nyp[j] * nyb[j] + nxb[j] * nxp[j]) * inv_ctr[j] - inv_crot[j]
 
@@ -52,4 +53,4 @@ def tangential_impulse(nxl, nxr, nyl, nyr, fl, fr, inv_ctr, inv_crot):
 def noslip_residual(u, v, w, nx, ny, out):
     """Tangential velocity mismatch at each contact, into ``out`` of length N-1."""
     for k in range(1, u.size):
-        out[k - 1] = (u[k] - u[k - 1]) * ny[k] - nx[k] * (v[k] - v[k - 1]) + (w[k] + w[k - 1])
+        out[k - 1] = slip_rate(u[k - 1], v[k - 1], w[k - 1], u[k], v[k], w[k], nx[k], ny[k])

@@ -19,9 +19,8 @@ import functools
 import math
 
 from fibrerun._jit import kernel
+from fibrerun.kernels.layout import PHI, RATE, STEPS, UC, VC, XC, YC
 from fibrerun.kernels.stepping import RUNNING, after_step
-
-XC, YC, PHI, UC, VC, RATE = range(6)
 
 
 @kernel
@@ -88,7 +87,7 @@ def make_rigid_advance(inertia: bool):
                 body_rates(b, k1, s_sum, n, c.c_tr, c.c_rot, c.drag_t, c.drag_r, inertia)
                 b[RATE] = k1[PHI]
             place_elements(b, x, y, theta, u, v, w, phi0, inertia)
-            code = after_step(x, y, theta, u, v, w, (counters[0] + 1) * h, h, c, orient, counters, crossing_t,
+            code = after_step(x, y, theta, u, v, w, (counters[STEPS] + 1) * h, h, c, orient, counters, crossing_t,
                               crossing_defl, extremes, failure)
             if code != RUNNING:
                 return code

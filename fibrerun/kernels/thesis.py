@@ -44,48 +44,52 @@ from fibrerun.kernels.correction import correction_spin, correction_torques
 from fibrerun.kernels.forces import bond_force, bond_forces, explicit_velocity, explicit_velocity_update
 from fibrerun.kernels.geometry import chord_deflection
 from fibrerun.kernels.guard import check_and_record
+from fibrerun.kernels.layout import (
+    ALPHA,
+    BACK_X,
+    BACK_Y,
+    BOND_ROW,
+    COEF_ROW,
+    DT_CROT,
+    DT_CTR,
+    FT,
+    FX,
+    FY,
+    INV_CROT,
+    INV_CTR,
+    KB,
+    KG,
+    KS,
+    LANE_BLOCK,
+    N_ROWS,
+    NEXT_X,
+    NEXT_Y,
+    NPI,
+    NX,
+    NY,
+    SUB,
+    DIAG,
+    STATE_ROW,
+    STOP_ANGLE,
+    STOP_QUARTERS,
+    T_SETTLED,
+    TB,
+    TG,
+    THETA,
+    U,
+    U0,
+    V,
+    V0,
+    W,
+    W0,
+    WORK_ROW,
+    X,
+    Y,
+)
 from fibrerun.kernels.noslip import noslip_row, noslip_system, tangential_impulse
 from fibrerun.kernels.orientation import boundary_direction, track_quarters, unwrapped_orientation
 from fibrerun.kernels.stepping import DIVERGED, RUNNING, STOPPED
 from fibrerun.kernels.tridiagonal import solve_exact, solve_listing
-
-# Rows of the state (6, N B).
-X, Y, THETA, U, V, W = range(6)
-N_STATE = 6
-
-# Rows of the per-element coefficients (N_COEF, N B): dt/C_tr, dt/C_rot, 1/C_tr, 1/C_rot,
-# and the correction's gain k_b1/C_rot (Eq. 2.26).
-DT_CTR, DT_CROT, INV_CTR, INV_CROT, KG = range(5)
-N_COEF = 5
-
-# Rows of the per-bond constants and tracked angles (N_BOND, (N + 1) B), padded: k_s, k_b,
-# and the correction's alpha and half turns (App. F).
-KS, KB, ALPHA, NPI = range(4)
-N_BOND = 4
-
-# Rows of the work array (N_WORK, (N + 1) B): padded bond arrays, then solver and old-velocity rows
-# (LENGTH serves the implicit schemes).
-NX, NY, LENGTH, FX, FY, TB, FT, TG, SUB, DIAG, U0, V0, W0 = range(13)
-N_WORK = 13
-
-# The arena (N_ROWS, (N + 1) B): where each of the four kinds of row starts.
-STATE_ROW = 0
-COEF_ROW = STATE_ROW + N_STATE
-BOND_ROW = COEF_ROW + N_COEF
-WORK_ROW = BOND_ROW + N_BOND
-N_ROWS = WORK_ROW + N_WORK
-
-LANE_BLOCK = 8
-"""Fibres of a block: 8 doubles, one AVX-512 vector (two AVX2 ones), the vector width a block
-kernel is compiled for (``fibrerun.simulation.block_vector_width``)."""
-
-# Columns of the per-fibre array ``lane`` (B, N_LANE).
-T_SETTLED, STOP_ANGLE, STOP_QUARTERS = range(3)
-N_LANE = 3
-
-# Rows of ``compass`` (4, B): the directions of the next quarter boundary and the last one passed.
-NEXT_X, NEXT_Y, BACK_X, BACK_Y = range(4)
-
 
 @inlined_kernel
 def _arena_row(arena, row, width, n):
@@ -94,10 +98,10 @@ def _arena_row(arena, row, width, n):
 
 
 @functools.cache
-def make_thesis_advance(drag: bool, stretching: bool, bending: bool, no_slip: bool, correction: bool,
-                        listing_solver: bool, elements: int = 0):
-    """Compile the thesis-scheme advance kernel for one combination of effects: for one fibre
-    of any N (``elements=0``), or for a block of ``LANE_BLOCK`` fibres of ``elements``
+def make_thesis_advance(effects, listing_solver: bool, elements: int = 0):
+    """Compile the thesis-scheme advance kernel for one combination of ``effects`` (an
+    ``EffectFlags``: drag, stretching, bending, no_slip, angular_correction act here): for one
+    fibre of any N (``elements=0``), or for a block of ``LANE_BLOCK`` fibres of ``elements``
     elements each.
 
     ``advance(arena, c, lane, ends, compass, counters, crossing_t, crossing_defl, extremes,
@@ -113,6 +117,8 @@ def make_thesis_advance(drag: bool, stretching: bool, bending: bool, no_slip: bo
     carries fibres that ended, and fills lanes it has no fibre for. Returns RUNNING after
     ``n_steps``, or the step's largest code as soon as a running fibre ends.
     """
+    drag, stretching, bending = effects.drag, effects.stretching, effects.bending
+    no_slip, correction = effects.no_slip, effects.angular_correction
     block = elements > 0
     lanes = LANE_BLOCK if block else 1
     block_width = (elements + 1) * LANE_BLOCK

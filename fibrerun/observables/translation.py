@@ -12,11 +12,6 @@ from __future__ import annotations
 import numpy as np
 
 
-def centroid_lag(x0, y0, x, t: float, fibre_length: float) -> float:
-    """Lag behind the fluid at the start height: (yc0 t - (xc - xc0)) / L, in fibre lengths."""
-    return float((np.mean(y0) * t - (np.mean(x) - np.mean(x0))) / fibre_length)
-
-
 class CentroidDrift:
     """Centroid path of recorded frames: ``xc``, ``yc``, ``lag`` (fibre lengths) and
     ``speed`` (fibre lengths per dt* = 2, fitted over the second half of the run)."""

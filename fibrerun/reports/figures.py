@@ -19,7 +19,8 @@ import numpy as np  # noqa: E402
 from PIL import Image  # noqa: E402
 
 from fibrerun.io import write_atomic  # noqa: E402
-from fibrerun.observables import Jeffery, Orientation, TipOrbits, chain_axis_ratio  # noqa: E402
+from fibrerun.observables import Orientation, TipOrbits  # noqa: E402
+from fibrerun.physics import Jeffery, chain_axis_ratio  # noqa: E402
 from fibrerun.simulation import Trajectory  # noqa: E402
 
 THESIS_COLOUR, OURS_COLOUR = "#c44e52", "#1f4e79"

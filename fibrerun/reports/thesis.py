@@ -22,18 +22,13 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from fibrerun import MODEL_VERSION, __version__
+from fibrerun.version import MODEL_VERSION, __version__
 from fibrerun.campaigns import Campaign, ResultStore, load_campaign, run_campaigns
 from fibrerun.io import write_text_atomic
-from fibrerun.observables import (
-    CentroidDrift,
-    Jeffery,
-    Orientation,
-    chain_axis_ratio,
-    forgacs_mason_bending_number,
-)
-from fibrerun.provenance import git_commit
-from fibrerun.reference import thesis_reference
+from fibrerun.observables import CentroidDrift, Orientation
+from fibrerun.physics import Jeffery, chain_axis_ratio, forgacs_mason_bending_number
+from fibrerun.campaigns.provenance import git_commit
+from fibrerun.reports.reference import thesis_reference
 from fibrerun.reports import figures as figs
 from fibrerun.reports import readings
 from fibrerun.reports.accuracy import accuracy_section

@@ -15,16 +15,26 @@ from typing import Any
 import numpy as np
 from pydantic import BaseModel, ValidationError
 
-from fibrerun import MODEL_VERSION
 from fibrerun.kernels.correction import bond_angle_branch
+from fibrerun.kernels.layout import N_STATE, THETA, X, Y
 from fibrerun.kernels.stepping import StepConstants
-from fibrerun.kernels.thesis import N_STATE, THETA, X, Y
-from fibrerun.observables.bending import bending_numbers
-from fibrerun.observables.jeffery import Jeffery, chain_axis_ratio
-from fibrerun.physics import LISTING_PI, ElementConstants, Groups, element_constants, groups_from_physical
+from fibrerun.physics import (
+    LISTING_PI,
+    ElementConstants,
+    Groups,
+    Jeffery,
+    bending_numbers,
+    chain_axis_ratio,
+    element_constants,
+    groups_from_physical,
+    relaxation_times,
+)
+from fibrerun.physics.effects import EffectFlags, effect_flags, explicit_bounds
+from fibrerun.physics.pulp import pulp_fibre_dimensions
+from fibrerun.physics.stability import auto_dt, rigid_dt
 from fibrerun.scenes.schema import At, Scene
-from fibrerun.stability import auto_dt, explicit_bounds
 from fibrerun.scenes.yamlio import Located, SceneError, load_yaml_file, load_yaml_text
+from fibrerun.version import MODEL_VERSION
 
 RIGID_B_343 = 0.2
 """``motion: auto`` runs the rigid model at or above this bending number (Eq. 3.43).
@@ -120,6 +130,26 @@ def scene_hash(scene: Scene) -> str:
 
 
 @dataclass(frozen=True)
+class Plan:
+    """What runs, decided once from the scene: everything else asks the plan.
+
+    ``motion``: ``chain`` or ``rigid`` (and ``motion_reason``, why); ``scheme``: the
+    integrator the scene names; ``stepper``: the scheme that advances it, ``thesis``,
+    ``implicit`` (li-euler, li-bdf2) or ``rigid`` (whatever the integrator, for the rigid
+    model); ``effects``: the kernel switches; ``solver``: the no-slip system's, ``exact`` or
+    the printed ``listing`` routine; ``adaptive``: error-controlled steps.
+    """
+
+    motion: str
+    motion_reason: str
+    scheme: str
+    stepper: str
+    effects: EffectFlags
+    solver: str
+    adaptive: bool
+
+
+@dataclass(frozen=True)
 class ResolvedScene:
     """A validated scene with everything derived from it that a run needs."""
 
@@ -143,7 +173,22 @@ class ResolvedScene:
         return frozenset(self.scene.effects)
 
     @cached_property
-    def motion(self) -> tuple[str, str]:
+    def plan(self) -> Plan:
+        """What runs (``Plan``)."""
+        motion, reason = self._motion()
+        integrator = self.scene.integrator
+        rigid = motion == "rigid"
+        return Plan(
+            motion=motion,
+            motion_reason=reason,
+            scheme=integrator.scheme,
+            stepper="rigid" if rigid else ("thesis" if integrator.scheme == "thesis" else "implicit"),
+            effects=effect_flags(self.scene.effects),
+            solver=integrator.tridiagonal,
+            adaptive=integrator.adaptive is not None and not rigid,
+        )
+
+    def _motion(self) -> tuple[str, str]:
         """The motion model that runs, ``chain`` or ``rigid``, and why."""
         wanted = self.scene.motion
         if wanted != "auto":
@@ -157,33 +202,23 @@ class ResolvedScene:
             return "rigid", f"auto: B (Eq. 3.43) = {b:.3g} >= {RIGID_B_343}"
         return "chain", f"auto: B (Eq. 3.43) = {b:.3g} < {RIGID_B_343}"
 
-    @property
-    def rigid(self) -> bool:
-        return self.motion[0] == "rigid"
-
     @cached_property
     def dt(self) -> float:
         """The time step: as given, or the scheme's safe step for ``dt: auto``; the rigid
-        model takes its own RK4 step (a quarter of the fastest relaxation time, at most 0.01)."""
-        if self.rigid:
-            c = self.constants
-            relax = min(c.C_tr / (6.0 * c.pi), c.C_rot / (8.0 * c.pi)) if "inertia" in self.effects else math.inf
-            return min(0.01, relax / 4.0)
+        model takes its own RK4 step (``fibrerun.physics.stability.rigid_dt``)."""
+        if self.plan.stepper == "rigid":
+            return rigid_dt(self.constants, self.effects)
         dt = self.scene.integrator.dt
         if dt is None or dt == "auto":  # adaptive runs start from the automatic step
             return auto_dt(self.scene.integrator.scheme, self.constants, self.effects)
         return float(dt)
 
-    @property
-    def adaptive(self) -> bool:
-        return self.scene.integrator.adaptive is not None and not self.rigid
-
     @cached_property
     def stable_dt(self) -> float | None:
         """The explicit scheme's stability bound (None for the implicit schemes)."""
-        if self.scene.integrator.scheme != "thesis" or self.rigid:
+        if self.plan.stepper != "thesis":
             return None
-        return min(explicit_bounds(self.constants, self.effects).values(), default=None)
+        return min(explicit_bounds(self.constants, self.scene.effects).values(), default=None)
 
     @property
     def t_end(self) -> float:
@@ -257,11 +292,11 @@ class ResolvedScene:
             kg=c.k_b / c.C_rot,
             pi=float(c.pi),
             max_abs_strain=float(self.scene.guard.max_abs_strain),
-            t_settled=10.0 * max(c.C_tr / (6.0 * c.pi), c.C_rot / (8.0 * c.pi)),
+            t_settled=10.0 * max(relaxation_times(c)),
             stop_angle=stop_angle,
             stop_quarters=int(stop_angle // 90.0) if math.isfinite(stop_angle) else np.iinfo(np.int64).max,
-            monitor_every=1 if self.adaptive else max(1, round(MONITOR_INTERVAL / dt)),
-            tol=float(self.scene.integrator.adaptive.tol) if self.adaptive else 0.0,
+            monitor_every=1 if self.plan.adaptive else max(1, round(MONITOR_INTERVAL / dt)),
+            tol=float(self.scene.integrator.adaptive.tol) if self.plan.adaptive else 0.0,
         )
 
     def describe(self) -> dict[str, float | int | str]:
@@ -283,15 +318,20 @@ class ResolvedScene:
 
 
 def resolve_scene(scene: Scene) -> ResolvedScene:
-    """Resolve a validated scene (either form of fibre) to groups and constants."""
+    """Resolve a validated scene (any form of fibre) to groups and constants."""
     fibre = scene.fibre
     if fibre.dimensional:
+        cylinder = (pulp_fibre_dimensions(bending_stiffness=fibre.bending_stiffness, diameter=fibre.diameter,
+                                          wall_density=fibre.wall_density, wall_thickness=fibre.wall_thickness,
+                                          coarseness=fibre.coarseness)
+                    if fibre.form == "pulp" else (fibre.outer_radius, fibre.wall_ratio, fibre.youngs_modulus))
+        outer_radius, wall_ratio, youngs_modulus = cylinder
         groups = groups_from_physical(
             elements=fibre.elements,
-            outer_radius=fibre.outer_radius,
-            wall_ratio=fibre.wall_ratio,
+            outer_radius=outer_radius,
+            wall_ratio=wall_ratio,
             wall_density=fibre.wall_density,
-            youngs_modulus=fibre.youngs_modulus,
+            youngs_modulus=youngs_modulus,
             viscosity=scene.fluid.viscosity,
             fluid_density=scene.fluid.density,
             shear_rate=scene.fluid.shear_rate,

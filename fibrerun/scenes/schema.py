@@ -23,22 +23,14 @@ from typing import Annotated, Literal
 
 from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, model_validator
 
+from fibrerun.physics.effects import BY_NAME, DEFAULT_EFFECTS, NAMES, SCHEMES, scheme_conflict
+from fibrerun.physics.pulp import PulpError, pulp_fibre_dimensions
+
 Positive = Annotated[float, Field(gt=0.0, allow_inf_nan=False)]
 Finite = Annotated[float, Field(allow_inf_nan=False)]
 
-EFFECTS = ("drag", "inertia", "stretching", "inextensible", "bending", "no_slip", "angular_correction")
-"""Effects a scene may call for:
-
-- ``drag``: Stokes drag and torque of the fluid on each element (Eqs. 2.20, 2.21);
-- ``inertia``: element mass and moment of inertia (C_tr, C_rot; Eqs. 2.22, 2.23);
-- ``stretching``: the axial bond springs (Eq. 2.9);
-- ``inextensible``: instead of springs, a constraint holding every bond at rest length
-  (Sec. 3.5, Ch. 4), solved with the no-slip forces (implicit schemes);
-- ``bending``: bending torques between neighbours (Eq. 2.12);
-- ``no_slip``: the tangential no-slip impulse at each contact (Eq. 2.24, App. D);
-- ``angular_correction``: the rolling-contact correction torque (Eq. 2.26).
-"""
-DEFAULT_EFFECTS = ["drag", "inertia", "stretching", "bending", "no_slip"]
+EFFECTS = NAMES
+"""Effects a scene may call for, from the one table of them (``fibrerun.physics.effects``)."""
 
 
 class At(ValueError):
@@ -65,8 +57,17 @@ class Kink(_Strict):
 
 
 class Fibre(_Strict):
-    """The fibre: dimensional (``outer_radius``, ``wall_density``, ``youngs_modulus``)
-    or dimensionless (``k_el``, ``Re_p``, ``density_ratio``)."""
+    """The fibre, in one of three forms that resolve to the same groups:
+
+    - dimensional: ``outer_radius`` [m], ``wall_density`` [kg/m^3], ``youngs_modulus`` [Pa]
+      (and ``wall_ratio`` a* for a hollow fibre), as Table 3.4;
+    - by its groups: ``k_el``, ``Re_p`` (and ``density_ratio`` for a hollow fibre);
+    - as pulp data gives it (Sec. 3.5): ``bending_stiffness`` EI [N m^2], ``diameter`` [m],
+      ``wall_density`` [kg/m^3], and ``wall_thickness`` [m] or ``coarseness`` [kg/m]
+      (``fibrerun.physics.pulp``).
+
+    The dimensional and pulp forms need a ``fluid`` section.
+    """
 
     elements: Annotated[int, Field(ge=2, le=100_000)]
     wall_ratio: Annotated[float, Field(ge=0.0, lt=1.0)] = 0.0
@@ -78,30 +79,61 @@ class Fibre(_Strict):
     k_el: Positive | None = None
     Re_p: Positive | None = None
     density_ratio: Positive | None = None
+    bending_stiffness: Positive | None = None
+    diameter: Positive | None = None
+    wall_thickness: Positive | None = None
+    coarseness: Positive | None = None
+
+    @property
+    def form(self) -> Literal["dimensional", "groups", "pulp"]:
+        if self.k_el is not None or self.Re_p is not None or self.density_ratio is not None:
+            return "groups"
+        if any(getattr(self, k) is not None for k in FIBRE_FORMS["pulp"]):
+            return "pulp"
+        return "dimensional"
 
     @property
     def dimensional(self) -> bool:
-        return self.k_el is None and self.Re_p is None and self.density_ratio is None
+        """Given in SI units (dimensional or pulp form), so that it needs a fluid."""
+        return self.form != "groups"
 
     @model_validator(mode="after")
     def _one_form(self) -> Fibre:
-        physical = {"outer_radius": self.outer_radius, "wall_density": self.wall_density, "youngs_modulus": self.youngs_modulus}
-        groups = {"k_el": self.k_el, "Re_p": self.Re_p}
-        given_physical = [k for k, v in physical.items() if v is not None]
-        given_groups = [k for k, v in groups.items() if v is not None] + (["density_ratio"] if self.density_ratio else [])
-        if given_physical and given_groups:
-            raise At(
-                given_groups[0],
-                f"give the fibre dimensionally ({', '.join(physical)}) or by its groups "
-                f"(k_el, Re_p, density_ratio), not both",
-            )
-        missing = [k for k, v in (physical if given_physical else groups).items() if v is None]
+        given = {form: [k for k in keys if getattr(self, k) is not None] for form, keys in FIBRE_FORMS.items()}
+        forms = [form for form, keys in given.items() if keys]
+        if len(forms) > 1:
+            first, second = forms[:2]
+            raise At(given[second][0], f"the fibre is given in two forms, {first} ({', '.join(given[first])}) and "
+                     f"{second} ({', '.join(given[second])}): give one (dimensional: outer_radius, wall_density, "
+                     "youngs_modulus; groups: k_el, Re_p; pulp: bending_stiffness, diameter, wall_density, "
+                     "wall_thickness or coarseness)")
+        form = self.form
+        needed = {"dimensional": ("outer_radius", "wall_density", "youngs_modulus"), "groups": ("k_el", "Re_p"),
+                  "pulp": ("bending_stiffness", "diameter", "wall_density")}[form]
+        missing = [k for k in needed if getattr(self, k) is None]
         if missing:
             raise At(missing[0], "missing: the fibre needs " + ", ".join(missing)
-                     + ("" if given_physical else " (or the dimensional outer_radius, wall_density, youngs_modulus)"))
-        if given_groups and self.wall_ratio > 0.0 and self.density_ratio is None:
+                     + (" (or the dimensional outer_radius, wall_density, youngs_modulus)" if form == "groups" else ""))
+        if form == "groups" and self.wall_ratio > 0.0 and self.density_ratio is None:
             raise At("density_ratio", "missing: a hollow fibre (wall_ratio > 0) given by its groups needs it")
+        if form == "pulp":
+            if self.wall_ratio != 0.0:
+                raise At("wall_ratio", "a fibre given as pulp data has its wall as wall_thickness or coarseness")
+            try:
+                pulp_fibre_dimensions(bending_stiffness=self.bending_stiffness, diameter=self.diameter,
+                                      wall_density=self.wall_density, wall_thickness=self.wall_thickness,
+                                      coarseness=self.coarseness)
+            except PulpError as exc:
+                raise At(exc.key, str(exc)) from None
         return self
+
+
+FIBRE_FORMS = {
+    "dimensional": ("outer_radius", "youngs_modulus"),
+    "groups": ("k_el", "Re_p", "density_ratio"),
+    "pulp": ("bending_stiffness", "diameter", "wall_thickness", "coarseness"),
+}
+"""The keys that mark each form of fibre (``wall_density`` belongs to two)."""
 
 
 class Fluid(_Strict):
@@ -155,7 +187,7 @@ class Integrator(_Strict):
     step by its error (li-euler with step doubling).
     """
 
-    scheme: Literal["thesis", "li-euler", "li-bdf2"] = "thesis"
+    scheme: Literal[SCHEMES] = "thesis"  # type: ignore[valid-type]
     dt: Annotated[float, Field(gt=0.0, le=1.0)] | Literal["auto"] | None = None
     adaptive: Adaptive | None = None
     tridiagonal: Literal["exact", "listing"] = "exact"
@@ -211,9 +243,16 @@ class Listing(_Strict):
     pi: Literal["exact", "listing"] = "exact"
 
 
+DEFAULT_SCHEMES = ("li-bdf2", "thesis")
+"""The schemes a scene without an integrator runs, the first whose effects allow it."""
+
+
 def default_integrator(effects: list[str]) -> dict:
-    """The integrator of a scene that names none: a stable scheme at a safe step."""
-    return {"scheme": "thesis" if "angular_correction" in effects else "li-bdf2", "dt": "auto"}
+    """The integrator of a scene that names none: li-bdf2 (no stability bound) at ``dt:
+    auto``, or the thesis scheme where an effect needs it (the angular correction)."""
+    known = [e for e in effects if e in BY_NAME]
+    scheme = next((s for s in DEFAULT_SCHEMES if all(s in BY_NAME[e].schemes for e in known)), DEFAULT_SCHEMES[0])
+    return {"scheme": scheme, "dt": "auto"}
 
 
 class Scene(_Strict):
@@ -232,7 +271,7 @@ class Scene(_Strict):
     motion: Literal["chain", "rigid", "auto"] = "chain"
     fluid: Fluid | None = None
     start: Annotated[Start, BeforeValidator(_start_shorthand)] = Start()
-    effects: list[Literal[EFFECTS]] = DEFAULT_EFFECTS  # type: ignore[valid-type]
+    effects: list[Literal[EFFECTS]] = list(DEFAULT_EFFECTS)  # type: ignore[valid-type]
     integrator: Integrator
     stop: Stop
     record: Record | None = None
@@ -243,7 +282,7 @@ class Scene(_Strict):
     @classmethod
     def _default_integrator(cls, data):
         if isinstance(data, dict) and "integrator" not in data:
-            effects = data.get("effects", DEFAULT_EFFECTS)
+            effects = data.get("effects", list(DEFAULT_EFFECTS))
             return {**data, "integrator": default_integrator(effects if isinstance(effects, list) else [])}
         return data
 
@@ -255,21 +294,11 @@ class Scene(_Strict):
             raise At("fluid", "missing: a dimensional fibre needs a fluid section (viscosity, density, shear_rate)")
         if not self.fibre.dimensional and self.fluid is not None:
             raise At("fluid", "a fibre given by its groups (k_el, Re_p) takes no fluid section")
-        explicit = self.integrator.scheme == "thesis"
-        if explicit and "inertia" not in self.effects:
-            raise At("effects", "the thesis scheme integrates inertia explicitly and needs the inertia effect "
-                                "(the overdamped limit runs with li-euler or li-bdf2)")
         if "inertia" not in self.effects and "drag" not in self.effects:
             raise At("effects", "without inertia and drag nothing sets the velocities")
-        if "inextensible" in self.effects and "stretching" in self.effects:
-            raise At("effects", "bonds are springs (stretching) or constrained (inextensible), not both")
-        if "angular_correction" in self.effects and not explicit:
-            raise At("effects", "the angular correction is the listing's velocity kick after the no-slip impulse of "
-                                "the thesis scheme; the implicit schemes keep rolling by the exact no-slip condition")
-        if "inextensible" in self.effects and explicit:
-            raise At("effects", "inextensible bonds need an implicit scheme (li-euler or li-bdf2)")
-        if self.motion == "rigid" and "angular_correction" in self.effects:
-            raise At("motion", "the rigid body has no angular correction to apply; drop one or the other")
+        problem = scheme_conflict(self.integrator.scheme, self.motion == "rigid", self.effects)
+        if problem:
+            raise At("motion" if self.motion == "rigid" else "effects", problem)
         if self.motion == "rigid" and "drag" not in self.effects:
             raise At("motion", "a rigid fibre without drag never moves")
         for i, kink in enumerate(self.fibre.kinks):

@@ -316,7 +316,7 @@ def test_scheme_override_runs_a_campaign_on_another_integrator(tmp_path, capsys)
     root = tmp_path / "results"
     assert main(["campaign", str(path), "--results", str(root), "--scheme", "li-bdf2", "--dt", "0.01",
                  "--workers", "1", "--no-progress"]) == 0
-    assert "corrected kept on the thesis scheme" in capsys.readouterr().err
+    assert "corrected kept on their own integrator" in capsys.readouterr().err
     df = table(root / "small.li-bdf2").set_index(["trial", "fibre.Re_p"])
     by_trial = {trial: rows for trial, rows in df.groupby(level="trial")}
     assert set(by_trial["stiff"]["scheme"]) == {"li-bdf2"} and set(by_trial["stiff"]["dt"]) == {0.01}

@@ -10,7 +10,7 @@ import pytest
 import yaml
 from PIL import Image
 
-from fibrerun.reference import thesis_reference
+from fibrerun.reports.reference import thesis_reference
 from fibrerun.reports.thesis import CAMPAIGNS, build
 from fibrerun.scenes.yamlio import load_yaml_file
 

@@ -12,12 +12,13 @@ minutes.
 import functools
 import math
 
+import numpy as np
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from fibrerun import load_scene, run_scene
-from fibrerun.stability import AUTO_IMPLICIT_DT
+from fibrerun.physics.stability import AUTO_IMPLICIT_DT
 
 TOLERANCE = {"li-euler": 2e-3, "li-bdf2": 5e-4}
 
@@ -71,7 +72,9 @@ def test_hard_case_with_the_thesis_scheme(name):
 def test_ten_full_periods(scheme):
     s = run_scene(load_scene(scene({"elements": 10, "k_el": 1e4, "Re_p": 0.1}, "upward", 3600.0, scheme, "auto"))).summary
     assert s["status"] == "ok"
-    periods = [s[f"t{360 * (k + 1)}"] - s[f"t{360 * k}"] for k in range(2, 10)]
+    turns = s["crossing_times"][3::4]  # t360, t720, ... t3600
+    assert len(turns) == 10
+    periods = list(np.diff(turns))[1:]
     assert max(periods) - min(periods) < 1e-3 * periods[0]  # the motion repeats, nothing drifts
 
 
@@ -116,5 +119,11 @@ def test_generated_scenes_finish_or_stop_with_an_instability(n, log_k, re_p, til
     assert s["status"] in ("ok", "diverged")
     if s["status"] == "ok":
         assert all(math.isfinite(s[k]) for k in ("strain_min", "strain_max", "max_deflection", "centroid_lag"))
+        r = result.resolved  # t_end rounds to whole steps
+        assert s["t_final"] == pytest.approx(r.total_steps * r.dt, rel=1e-12) and s["stop_reason"] == "t_end"
+        # the internal forces (springs, bending, contacts) sum to zero and the flow is along x:
+        # the centroid keeps its height (Sec. 3.2.1)
+        start, _, _ = result.resolved.initial_state()
+        assert np.mean(result.final_state[1]) == pytest.approx(np.mean(start[1]), abs=1e-9 * n)
     else:
         assert result.instability is not None and result.instability.bond >= 0

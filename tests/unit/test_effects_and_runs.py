@@ -9,8 +9,8 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from fibrerun import StabilityWarning, load_scene, run_scene
-from fibrerun.kernels.thesis import THETA, U, V, W, X, Y, make_thesis_advance
-from fibrerun.simulation import _lane_args, _thesis_kernel
+from fibrerun.kernels.layout import THETA, U, V, W, X, Y
+from fibrerun.simulation import Stepper
 
 from ..conftest import TRIAL_1B, merged
 
@@ -22,14 +22,14 @@ def one_step(effects, seed=0, n=8):
     resolved = load_scene(merged(TRIAL_1B, fibre={"elements": n}, effects=effects, stop={"t_end": 1.0},
                                  integrator={"dt": 1e-3}))
     rng = np.random.default_rng(seed)
-    args = _lane_args([resolved])
-    state = args.state
+    stepper = Stepper(resolved)
+    state = stepper.state
     state[X] += rng.uniform(-0.2, 0.2, n)
     state[Y] += rng.uniform(-0.1, 0.1, n)
     state[THETA] += rng.uniform(-0.1, 0.1, n)
     state[[U, V, W]] = rng.normal(size=(3, n))
     before = state.copy()
-    _thesis_kernel(resolved, False)(*args, 1)
+    stepper.advance(1)
     return before, state, resolved
 
 
@@ -84,12 +84,6 @@ def test_angular_correction_changes_only_the_rotation():
     assert np.max(np.abs(with_c[W] - without[W])) > 1e-6
 
 
-def test_each_combination_has_its_own_compiled_kernel():
-    a = make_thesis_advance(True, True, True, True, False, False)
-    assert a is make_thesis_advance(True, True, True, True, False, False)
-    assert a is not make_thesis_advance(True, True, True, True, True, False)
-
-
 def test_runs_are_bit_for_bit_reproducible_and_type_stable():
     # integers where floats are meant: still one compiled signature
     scene = merged(TRIAL_1B, fibre={"elements": 12, "youngs_modulus": 50, "wall_density": 1000}, stop={"t_end": 2},
@@ -97,8 +91,7 @@ def test_runs_are_bit_for_bit_reproducible_and_type_stable():
     first, second = run_scene(load_scene(scene)), run_scene(load_scene(scene))
     np.testing.assert_array_equal(first.final_state, second.final_state)
     np.testing.assert_array_equal(first.trajectory.x, second.trajectory.x)
-    advance = _thesis_kernel(load_scene(scene), False)
-    assert len(advance.signatures) == 1
+    assert len(Stepper(load_scene(scene)).kernel.signatures) == 1
 
 
 def test_a_blow_up_is_a_recorded_divergence():
@@ -140,9 +133,14 @@ def test_random_scenes_finish_or_diverge_never_silent_nan(n, log_k, re_p, tilt, 
     dt = dt_factor * 6.0 / k_el  # up to three times past the spring stability bound
     scene = {"fibre": {"elements": n, "k_el": k_el, "Re_p": re_p}, "start": {"tilt_deg": tilt},
              "integrator": {"dt": min(dt, 0.01)}, "stop": {"t_end": 3.0}}
-    s = run_scene(load_scene(scene)).summary
+    result = run_scene(load_scene(scene))
+    s = result.summary
     assert s["status"] in ("ok", "diverged")
+    if s["status"] == "diverged":
+        assert result.instability is not None and 0.0 < result.instability.t <= 3.0
     if s["status"] == "ok":
+        start, _, _ = result.resolved.initial_state()  # the centroid keeps its height (Sec. 3.2.1)
+        assert np.mean(result.final_state[Y]) == pytest.approx(np.mean(start[Y]), abs=1e-9 * n)
         for key in ("max_deflection", "strain_min", "strain_max", "centroid_lag"):
             assert math.isfinite(s[key]), key
         assert abs(s["strain_max"]) <= 4.0 and abs(s["strain_min"]) <= 4.0

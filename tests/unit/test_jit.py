@@ -1,22 +1,27 @@
-"""The compile-time vectoriser setting changes speed, not numbers, and keeps stderr clean."""
+"""Compilation: the vectoriser setting changes the machine code but not the numbers, each
+effect combination compiles its own kernel without the code of the effects that are off,
+and stderr stays clean."""
 
 import json
 import os
 import subprocess
 import sys
 
+import pytest
+
 from fibrerun._jit import hot_loop_vectorisation
 
 # One short run per scheme and solver, alone and (thesis scheme) as a block of three, printed
-# as the exact bits of the final states.
+# as the exact bits of the final states; and, from a fresh cache (so that Numba keeps the
+# compiled code to inspect), facts about the kernels' machine code and LLVM IR.
 RUN = """
-import json, sys
-import fibrerun._jit, fibrerun.simulation
+import hashlib, json, re, sys
+import fibrerun.simulation.schemes
 if sys.argv[1] == "llvm-default":
     import contextlib
-    fibrerun.simulation.hot_loop_vectorisation = lambda *options: contextlib.nullcontext()
+    fibrerun.simulation.schemes.hot_loop_vectorisation = lambda *options: contextlib.nullcontext()
 from fibrerun import load_scene, run_scene
-from fibrerun.simulation import run_scenes
+from fibrerun.simulation import Stepper, run_scenes
 out = {}
 for label, extra in [("thesis", {}), ("listing+corr", {"integrator": {"tridiagonal": "listing"}}),
                      ("li-bdf2", {"integrator": {"scheme": "li-bdf2", "dt": 0.01}})]:
@@ -26,6 +31,9 @@ for label, extra in [("thesis", {}), ("listing+corr", {"integrator": {"tridiagon
     out[label] = [v.hex() for v in run_scene(load_scene(scene)).final_state.ravel().tolist()]
     block = run_scenes([load_scene({**scene, "fibre": {**scene["fibre"], "k_el": k}}) for k in (200.0, 300.0, 400.0)])
     out[label + " block"] = [v.hex() for r in block for v in r.final_state.ravel().tolist()]
+    kernel = Stepper(load_scene(scene)).kernel
+    out[label + " asm"] = hashlib.sha256(kernel.inspect_asm(kernel.signatures[0]).encode()).hexdigest()
+    out[label + " calls atan"] = bool(re.search(r"@atan\\(", kernel.inspect_llvm(kernel.signatures[0])))
 print(json.dumps(out))
 """
 
@@ -36,11 +44,29 @@ def _final_states(mode: str, cache: str) -> dict:
     return json.loads(done.stdout.splitlines()[-1])
 
 
-def test_fixed_vector_width_gives_the_same_bits_as_llvms_choice(tmp_path):
-    forced = _final_states("fixed-width", str(tmp_path / "fixed"))
-    default = _final_states("llvm-default", str(tmp_path / "default"))
-    assert forced == default
+@pytest.fixture(scope="module")
+def compiled_both_ways(tmp_path_factory):
+    """The runs compiled at fibrerun's fixed vector width and at LLVM's own choice."""
+    root = tmp_path_factory.mktemp("numba-cache")
+    return _final_states("fixed-width", str(root / "fixed")), _final_states("llvm-default", str(root / "default"))
+
+
+def test_fixed_vector_width_gives_the_same_bits_as_llvms_choice(compiled_both_ways):
+    forced, default = compiled_both_ways
+    numbers = [k for k in forced if not k.endswith(("asm", "atan"))]
+    assert {k: forced[k] for k in numbers} == {k: default[k] for k in numbers}
     assert len(forced["thesis"]) > 10
+    # and the setting took effect: the machine code differs
+    assert all(forced[f"{label} asm"] != default[f"{label} asm"] for label in ("thesis", "listing+corr", "li-bdf2"))
+
+
+def test_each_combination_has_its_own_compiled_kernel(compiled_both_ways):
+    """An effect that is off is compiled out: only the kernel with the angular correction
+    calls atan (Eq. 2.26's bond angles; every kernel calls atan2 for phi)."""
+    forced, _ = compiled_both_ways
+    assert forced["listing+corr calls atan"]
+    assert not forced["thesis calls atan"] and not forced["li-bdf2 calls atan"]
+    assert forced["thesis asm"] != forced["listing+corr asm"]
 
 
 def test_vectoriser_remarks_are_dropped_and_other_output_passed_on(capfd):

@@ -8,9 +8,10 @@ from hypothesis import strategies as st
 from fibrerun import load_scene, run_scene
 from fibrerun.campaigns.execute import lane_groups, spread
 from fibrerun.kernels.tridiagonal import solve_exact, solve_listing
-from fibrerun.kernels.thesis import LANE_BLOCK
-from fibrerun.simulation import (BLOCK_MIN, MAX_LANES, LaneArgs, _lane_args, _thesis_kernel, lane_blocks, lane_key,
-                                 run_scenes)
+from fibrerun.kernels.layout import LANE_BLOCK
+from fibrerun.simulation import MAX_LANES, batch_key, lane_blocks, run_scenes
+from fibrerun.simulation.batching import BLOCK_MIN
+from fibrerun.simulation.schemes import ThesisLanes, ThesisScheme
 
 from ..conftest import TRIAL_1B, merged
 
@@ -37,10 +38,10 @@ def same_result(a, b):
 
 def test_a_batch_gives_each_fibre_its_lone_run_bit_for_bit(monkeypatch):
     resolved = [load_scene(s) for s in DIFFERENT]
-    assert len({lane_key(r) for r in resolved}) == 1
+    assert len({batch_key(r) for r in resolved}) == 1
     handed_on = []
-    alone = LaneArgs.alone
-    monkeypatch.setattr(LaneArgs, "alone", lambda args, b: handed_on.append(b) or alone(args, b))
+    alone = ThesisLanes.alone
+    monkeypatch.setattr(ThesisLanes, "alone", lambda args, b: handed_on.append(b) or alone(args, b))
     batched = run_scenes(resolved)
     assert [r.summary["lanes"] for r in batched] == [len(DIFFERENT)] * len(DIFFERENT)
     assert len({r.summary["t_final"] for r in batched}) > 3  # they end at different times
@@ -91,9 +92,10 @@ def test_blocks_cover_the_fibres_evenly_within_the_width(count, max_lanes):
 
 def test_a_block_kernel_refuses_an_arena_of_another_n():
     ten = load_scene(SHORT)
-    kernel = _thesis_kernel(load_scene(merged(SHORT, fibre={"elements": 12})), True)
+    scheme = ThesisScheme()
+    kernel = scheme.kernel(load_scene(merged(SHORT, fibre={"elements": 12})), batched=True)
     with pytest.raises(ValueError, match="not the shape"):
-        kernel(*_lane_args([ten], LANE_BLOCK), 1)
+        scheme.advance(kernel, scheme.allocate([ten], LANE_BLOCK), 1, 0.0)
 
 
 @settings(max_examples=40, deadline=None)

@@ -6,8 +6,8 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from fibrerun.observables import Jeffery
-from fibrerun.observables.bending import bending_number_342, bending_number_343
+from fibrerun.physics import Jeffery
+from fibrerun.physics import bending_number_342, bending_number_343
 from fibrerun.physics import Groups, element_constants, groups_from_physical
 
 SERIES1 = dict(elements=10, outer_radius=1e-4, wall_ratio=0.0, wall_density=1000.0, youngs_modulus=100.0,

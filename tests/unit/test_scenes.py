@@ -68,7 +68,7 @@ BAD = [
     (edit("  inertia: sphere", "  inertia: sphere\n  kinks: [{at: 1.5, factor: 0.2}]"), 8, "fibre.kinks.0.at", "less than 1"),
     (edit("  inertia: sphere", "  inertia: sphere\n  kinks: [{at: 0.5, factor: -1}]"), 8, "fibre.kinks.0.factor", "greater than 0"),
     (edit("  elements: 10", "  elements: 10\n  elements: 12"), 3, "fibre.elements", "duplicate key (first at line 2)"),
-    (edit("  outer_radius: 1.0e-4", "  outer_radius: 1.0e-4\n  k_el: 1.0e4"), 4, "fibre.k_el", "not both"),
+    (edit("  outer_radius: 1.0e-4", "  outer_radius: 1.0e-4\n  k_el: 1.0e4"), 4, "fibre.k_el", "two forms, dimensional (outer_radius, youngs_modulus) and groups (k_el)"),
     (edit("  youngs_modulus: 100.0\n", ""), 1, "fibre.youngs_modulus", "missing"),
     (GOOD.split("fluid:")[0] + "start: centred\nintegrator: {dt: 1.0e-5}\nstop: {t_end: 1}\n", 1, "fluid", "missing"),
     (edit("fluid:", "fluid:\n  temperature: 20"), 9, "fluid.temperature", "unknown key (allowed: viscosity, density, shear_rate)"),

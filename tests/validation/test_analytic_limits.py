@@ -14,7 +14,8 @@ import numpy as np
 import pytest
 
 from fibrerun import load_scene, run_scene
-from fibrerun.observables import Jeffery, Orientation, chain_axis_ratio
+from fibrerun.observables import Orientation
+from fibrerun.physics import Jeffery, chain_axis_ratio
 
 from ..conftest import TRIAL_1B, merged
 

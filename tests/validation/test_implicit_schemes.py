@@ -9,9 +9,9 @@ import pytest
 from fibrerun import StabilityWarning, load_scene, run_scene
 from fibrerun.kernels.geometry import bond_frames
 from fibrerun.kernels.noslip import noslip_residual
-from fibrerun.kernels.thesis import U, V, W, X, Y
-from fibrerun.observables import Jeffery, chain_axis_ratio
-from fibrerun.simulation import _advance_kernel, _kernel_args
+from fibrerun.kernels.layout import U, V, W, X, Y
+from fibrerun.physics import Jeffery, chain_axis_ratio
+from fibrerun.simulation import Stepper
 
 from ..conftest import SCENES, TRIAL_1B, merged
 
@@ -88,15 +88,15 @@ def test_inextensible_bonds_hold_their_length(scheme):
 
 def test_no_slip_holds_exactly_after_a_step():
     resolved = load_scene(scene(n=12, k_el=300.0, scheme="li-euler", dt=0.05, stop={"t_end": 1.0}))
-    args = _kernel_args(resolved)
+    stepper = Stepper(resolved)
     rng = np.random.default_rng(4)
-    args.state[X] += rng.uniform(-0.3, 0.3, 12)
-    before = args.state.copy()
-    _advance_kernel(resolved)(*args, 1, 0.0)
+    stepper.state[X] += rng.uniform(-0.3, 0.3, 12)
+    before = stepper.state.copy()
+    stepper.advance(1)
     nx, ny, length = (np.zeros(13) for _ in range(3))
     bond_frames(before[X], before[Y], nx, ny, length)  # the frames the step linearised about
     residual = np.zeros(11)
-    noslip_residual(args.state[U], args.state[V], args.state[W], nx, ny, residual)
+    noslip_residual(stepper.state[U], stepper.state[V], stepper.state[W], nx, ny, residual)
     assert np.max(np.abs(residual)) < 1e-10
 
 

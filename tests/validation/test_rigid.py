@@ -4,7 +4,7 @@ inertia, and the choice ``motion: auto`` makes."""
 import pytest
 
 from fibrerun import SceneError, load_scene, run_scene
-from fibrerun.observables import Jeffery, chain_axis_ratio
+from fibrerun.physics import Jeffery, chain_axis_ratio
 from fibrerun.scenes.resolve import RIGID_B_343
 
 
@@ -53,7 +53,7 @@ def test_auto_motion(k_el, n, kinks, effects, expected):
     data = scene("auto", n=n, k_el=k_el, **extra)
     data["fibre"]["kinks"] = kinks
     resolved = load_scene(data)
-    model, reason = resolved.motion
+    model, reason = resolved.plan.motion, resolved.plan.motion_reason
     assert model == expected, reason
     stiff = resolved.bending_numbers["B_343"] >= RIGID_B_343
     if kinks:

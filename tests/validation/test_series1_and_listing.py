@@ -11,7 +11,7 @@ import yaml
 
 from fibrerun import load_scene, run_scene
 from fibrerun.observables import CentroidDrift
-from fibrerun.reference import thesis_reference
+from fibrerun.reports.reference import thesis_reference
 
 from ..conftest import SCENES, TRIAL_1B, merged
 

@@ -12,7 +12,7 @@ import yaml
 
 from fibrerun import load_scene, run_scene
 from fibrerun.campaigns import load_campaign
-from fibrerun.reference import thesis_reference
+from fibrerun.reports.reference import thesis_reference
 
 from ..conftest import ROOT
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import math
 
-from fibrerun.physics import Groups
+from fibrerun.physics.groups import Groups
 
 
 def bending_number_342(groups: Groups) -> float:

@@ -1,7 +1,7 @@
 """Stable-step estimates for the schemes, from a scene's constants.
 
 The thesis scheme (explicit Euler velocities, trapezoidal positions) is linearly stable
-while dt stays below each of:
+while dt stays below each bound of the effects switched on (``fibrerun.physics.effects``):
 
 - the drag-damped axial spring mode, neighbours beating against each other with stiffness
   4 k_s* against drag 6 pi: ``dt < 2 (6 pi) / (4 k_s*) = 6 / (k_el (1 - a*^2))`` (C_tr
@@ -24,8 +24,10 @@ at h = 0.02); ``inextensible`` bonds avoid it.
 from __future__ import annotations
 
 import math
+from collections.abc import Iterable
 
-from fibrerun.physics import ElementConstants
+from fibrerun.physics.effects import explicit_bounds
+from fibrerun.physics.groups import ElementConstants, relaxation_times
 
 AUTO_SAFETY = 0.5
 AUTO_IMPLICIT_DT = 0.01
@@ -35,25 +37,16 @@ class StabilityWarning(UserWarning):
     """An explicit time step above the scheme's linear stability bound."""
 
 
-def explicit_bounds(constants: ElementConstants, effects: frozenset[str]) -> dict[str, float]:
-    """The thesis scheme's stability bounds on dt, by mode (only for the effects switched on)."""
-    c = constants
-    bounds = {}
-    if "stretching" in effects and c.k_s > 0:
-        bounds["axial spring"] = 2.0 * 6.0 * c.pi / (4.0 * c.k_s)
-    if "bending" in effects and c.k_b > 0:
-        bounds["bending"] = 2.0 * 8.0 * c.pi / (4.0 * c.k_b)
-    if "drag" in effects:
-        bounds["translational drag"] = 2.0 * c.C_tr / (6.0 * c.pi)
-        bounds["rotational drag"] = 2.0 * c.C_rot / (8.0 * c.pi)
-    return bounds
-
-
-def auto_dt(scheme: str, constants: ElementConstants, effects: frozenset[str]) -> float:
+def auto_dt(scheme: str, constants: ElementConstants, effects: Iterable[str]) -> float:
     """The step ``dt: auto`` picks."""
+    effects = frozenset(effects)
     if scheme == "thesis":
         return AUTO_SAFETY * min(explicit_bounds(constants, effects).values(), default=AUTO_IMPLICIT_DT)
-    relax = min(constants.C_tr / (6.0 * constants.pi), constants.C_rot / (8.0 * constants.pi))
-    if "inertia" not in effects:
-        relax = math.inf
+    relax = min(relaxation_times(constants)) if "inertia" in effects else math.inf
     return min(AUTO_IMPLICIT_DT, relax / 20.0)
+
+
+def rigid_dt(constants: ElementConstants, effects: Iterable[str]) -> float:
+    """The rigid model's RK4 step: a quarter of the fastest relaxation time, at most 0.01."""
+    relax = min(relaxation_times(constants)) if "inertia" in frozenset(effects) else math.inf
+    return min(0.01, relax / 4.0)

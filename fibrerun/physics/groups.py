@@ -1,4 +1,4 @@
-"""The model's dimensionless groups and element constants (thesis Sec. 2.3.1, App. A-C).
+"""The model's dimensionless groups, element constants and relaxation times (thesis Sec. 2.3.1, App. A-C).
 
 Units throughout fibrerun: lengths in the element radius a_o, time t* = t G, velocities in
 a_o G, forces in a_o^2 eta G, torques in a_o^3 eta G. A fibre of N elements has length
@@ -117,3 +117,9 @@ def element_constants(
         pi=pi,
     )
 
+
+
+def relaxation_times(constants: ElementConstants) -> tuple[float, float]:
+    """The drag relaxation times of an element's inertia, translational ``C_tr / 6 pi`` and
+    rotational ``C_rot / 8 pi`` (t*; Eqs. 2.27-2.29 with the drag of Eqs. 2.20, 2.21)."""
+    return constants.C_tr / (6.0 * constants.pi), constants.C_rot / (8.0 * constants.pi)

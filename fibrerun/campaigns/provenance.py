@@ -9,7 +9,10 @@ import subprocess
 import sys
 from pathlib import Path
 
-from fibrerun import MODEL_VERSION, __version__
+import pyarrow as pa
+
+from fibrerun.simulation.summary import Field
+from fibrerun.version import MODEL_VERSION, __version__
 
 
 @functools.cache
@@ -30,18 +33,30 @@ def git_commit() -> str:
     return commit + ("-dirty" if dirty else "")
 
 
+LIBRARIES = ("numba", "numpy", "pandas", "pyarrow", "dask", "distributed")
+"""The libraries whose versions every result row carries."""
+
+PROVENANCE: tuple[Field, ...] = (
+    Field("fibrerun_version", pa.string()),
+    Field("model_version", pa.string(), None, "the salt of the scene hash (``fibrerun.version.MODEL_VERSION``)"),
+    Field("fibrerun_commit", pa.string(), None, "the git commit of the source, -dirty with uncommitted changes"),
+    *(Field(f"{name}_version", pa.string()) for name in LIBRARIES),
+    Field("python_version", pa.string()),
+    Field("platform", pa.string()),
+    Field("host", pa.string()),
+)
+
+
 @functools.cache
 def provenance() -> dict[str, str]:
-    """Versions and host to stamp on every result row."""
-    import numba
-    import numpy
+    """Versions and host to stamp on every result row (keys of ``PROVENANCE``)."""
+    from importlib.metadata import version
 
     return {
         "fibrerun_version": __version__,
         "model_version": MODEL_VERSION,
         "fibrerun_commit": git_commit(),
-        "numba_version": numba.__version__,
-        "numpy_version": numpy.__version__,
+        **{f"{name}_version": version(name) for name in LIBRARIES},
         "python_version": sys.version.split()[0],
         "platform": platform.platform(),
         "host": socket.gethostname(),

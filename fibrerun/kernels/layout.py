@@ -1,0 +1,68 @@
+"""Where each quantity lives in the arrays the kernels take: one module, read by the kernels,
+the scene's start (``fibrerun.scenes.resolve``) and the schemes' argument packers.
+
+A fibre's state is (N_STATE, N): positions x, y, element angles theta (counter-clockwise),
+velocities u, v and angular velocities w, in a_o and t* = tG. The thesis scheme's lanes
+keep B fibres lane-minor in one arena of (N_ROWS, (N + 1) B) rows (``fibrerun.kernels.thesis``).
+"""
+
+# Rows of the state (N_STATE, N), of one fibre or of B fibres lane-minor.
+X, Y, THETA, U, V, W = range(6)
+N_STATE = 6
+
+# The thesis scheme's per-element coefficients (N_COEF, N B): dt/C_tr, dt/C_rot, 1/C_tr,
+# 1/C_rot, and the correction's gain k_b1/C_rot (Eq. 2.26).
+DT_CTR, DT_CROT, INV_CTR, INV_CROT, KG = range(5)
+N_COEF = 5
+
+# Per-bond constants and tracked angles (N_BOND, (N + 1) B), padded: k_s, k_b, and the
+# correction's alpha and half turns (App. F).
+KS, KB, ALPHA, NPI = range(4)
+N_BOND = 4
+
+# The thesis scheme's work rows (N_WORK, (N + 1) B): padded bond arrays (normals, length,
+# spring force, bending torque, no-slip impulse, correction torque), the tridiagonal system's
+# sub-diagonal and diagonal, and the velocities at the start of the step.
+NX, NY, LENGTH, FX, FY, TB, FT, TG, SUB, DIAG, U0, V0, W0 = range(13)
+N_WORK = 13
+
+# The implicit schemes' use of the same work rows (N_WORK, N + 1): bond frames at the
+# predicted positions r*, the predicted end-of-step positions, r* itself, and the bond frames
+# of the end-of-step positions, about which the no-slip condition is linearised.
+LI_NX, LI_NY, LI_LENGTH, LI_PX, LI_PY, LI_XS, LI_YS, LI_THS, LI_CX, LI_CY, LI_CLEN = range(11)
+
+# The thesis scheme's arena (N_ROWS, (N + 1) B): where each of the four kinds of row starts.
+STATE_ROW = 0
+COEF_ROW = STATE_ROW + N_STATE
+BOND_ROW = COEF_ROW + N_COEF
+WORK_ROW = BOND_ROW + N_BOND
+N_ROWS = WORK_ROW + N_WORK
+
+LANE_BLOCK = 8
+"""Fibres of a block: 8 doubles, one AVX-512 vector (two AVX2 ones), the vector width a block
+kernel is compiled for (``fibrerun.simulation.schemes.ThesisScheme``)."""
+
+# Columns of the thesis scheme's per-fibre array ``lane`` (B, N_LANE).
+T_SETTLED, STOP_ANGLE, STOP_QUARTERS = range(3)
+N_LANE = 3
+
+# Rows of ``compass`` (4, B): the directions of the next quarter boundary and the last one passed.
+NEXT_X, NEXT_Y, BACK_X, BACK_Y = range(4)
+
+# The rigid model's body state (x_c, y_c, phi, u_c, v_c, phi') in ``history[0, :6]``, the
+# start angle in ``history[1, 0]``; its RK4 stages in work rows 0-4.
+XC, YC, PHI, UC, VC, RATE = range(6)
+N_BODY = 6
+
+# ``counters`` of one fibre: steps taken, quarter turns passed, steps of history (the
+# implicit schemes' BDF2 start), rejected adaptive steps.
+STEPS, QUARTERS, HISTORY_STEPS, REJECTED = range(4)
+N_COUNTERS = 4
+
+# ``failure``: t, step, bond, value, quantity code (``fibrerun.kernels.guard``).
+N_FAILURE = 5
+
+# ``orient`` of one fibre: the end-to-end vector after the last step, the time reached and
+# the next step (adaptive stepping).
+ORIENT_T, ORIENT_H = 2, 3
+N_ORIENT = 4

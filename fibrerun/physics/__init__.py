@@ -1,0 +1,32 @@
+"""The model's theory, without kernels: dimensionless groups and element constants, the
+bending numbers, Jeffery's orbit and the chain's axis ratio, relaxation times, stability
+bounds, the effects a scene may call for, and pulp-fibre data.
+
+Units throughout fibrerun: lengths in the element radius a_o, time t* = t G.
+"""
+
+from fibrerun.physics.bending import bending_number_342, bending_number_343, bending_numbers, forgacs_mason_bending_number
+from fibrerun.physics.groups import (
+    LISTING_PI,
+    ElementConstants,
+    Groups,
+    element_constants,
+    groups_from_physical,
+    relaxation_times,
+)
+from fibrerun.physics.jeffery import Jeffery, chain_axis_ratio
+
+__all__ = [
+    "LISTING_PI",
+    "ElementConstants",
+    "Groups",
+    "Jeffery",
+    "bending_number_342",
+    "bending_number_343",
+    "bending_numbers",
+    "chain_axis_ratio",
+    "element_constants",
+    "forgacs_mason_bending_number",
+    "groups_from_physical",
+    "relaxation_times",
+]

@@ -1,0 +1,158 @@
+"""The effects a scene may call for, in one table: what each is, which integrators
+implement it, what it bounds the explicit step by, its kernel flag and what it costs.
+
+Everything that asks about an effect reads this table: the scene schema (which effects a
+scheme allows, which exclude each other), ``Campaign.with_integrator`` (which jobs must keep
+their scheme), the stability bounds (``fibrerun.physics.stability``), the cost estimate of a
+job, and the kernels, which are compiled for an ``EffectFlags`` made from it. Adding an
+effect means a row here and the effect's own kernel code.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Iterable
+from dataclasses import dataclass
+from typing import NamedTuple
+
+from fibrerun.physics.groups import ElementConstants, relaxation_times
+
+SCHEMES = ("thesis", "li-euler", "li-bdf2")
+"""The chain model's time integrators: the thesis's explicit scheme (Sec. 2.3.2) and the
+linearly implicit ones (``fibrerun.kernels.implicit``)."""
+
+IMPLICIT = ("li-euler", "li-bdf2")
+
+MOTION_MODELS = ("chain", "rigid")
+"""The bead chain, and its rigid limit (``fibrerun.kernels.rigid``)."""
+
+
+def _spring_bound(c: ElementConstants) -> dict[str, float]:
+    """The drag-damped axial spring mode: neighbours beating against each other with
+    stiffness 4 k_s* against drag 6 pi, ``dt < 2 (6 pi) / (4 k_s*)``."""
+    return {"axial spring": 2.0 * 6.0 * c.pi / (4.0 * c.k_s)} if c.k_s > 0 else {}
+
+
+def _bending_bound(c: ElementConstants) -> dict[str, float]:
+    """The same mode for bending against the rotational drag 8 pi, ``dt < 2 (8 pi) / (4 k_b*)``."""
+    return {"bending": 2.0 * 8.0 * c.pi / (4.0 * c.k_b)} if c.k_b > 0 else {}
+
+
+def _drag_bound(c: ElementConstants) -> dict[str, float]:
+    """Explicit Euler on the drag relaxation of the inertia: dt below twice each relaxation time."""
+    tau_tr, tau_rot = relaxation_times(c)
+    return {"translational drag": 2.0 * tau_tr, "rotational drag": 2.0 * tau_rot}
+
+
+@dataclass(frozen=True)
+class Effect:
+    """One row of the table.
+
+    ``schemes``: the chain model's integrators that implement the effect; ``rigid``: whether
+    the rigid model takes it (it has no bonds, so springs, bending and no-slip are kept by
+    construction and allowed); ``why_not``: what a scene with another scheme is told.
+    ``required_by``: schemes that cannot run without it. ``excludes``: effects it replaces.
+    ``explicit_bound``: its stability bounds on the thesis scheme's dt, by mode.
+    ``cost``: its factor on the cost of an element-step where it is on (``benchmarks/bench_effects.py``).
+    """
+
+    name: str
+    physics: str
+    schemes: tuple[str, ...] = SCHEMES
+    rigid: bool = True
+    why_not: str = ""
+    required_by: tuple[str, ...] = ()
+    excludes: tuple[str, ...] = ()
+    explicit_bound: Callable[[ElementConstants], dict[str, float]] | None = None
+    cost: float = 1.0
+
+
+EFFECTS: tuple[Effect, ...] = (
+    Effect("drag", "Stokes drag and torque of the fluid on each element (Eqs. 2.20, 2.21)",
+           explicit_bound=_drag_bound),
+    Effect("inertia", "element mass and moment of inertia, C_tr and C_rot (Eqs. 2.22, 2.23, 2.30, 2.31)",
+           required_by=("thesis",)),
+    Effect("stretching", "the axial bond springs, F = -k_s* (l - 2) (Eq. 2.9)", explicit_bound=_spring_bound),
+    Effect("inextensible", "instead of springs, a constraint holding every bond at rest length (Sec. 3.5, Ch. 4), "
+           "solved with the no-slip forces", schemes=IMPLICIT, excludes=("stretching",),
+           why_not="inextensible bonds need an implicit scheme (li-euler or li-bdf2)", cost=1.27),
+    Effect("bending", "bending torques between neighbours, k_b* (theta_j - theta_i) (Eq. 2.12)",
+           explicit_bound=_bending_bound),
+    Effect("no_slip", "the tangential no-slip impulse at each contact (Eq. 2.24, App. D)"),
+    Effect("angular_correction", "the rolling-contact correction torque (Eq. 2.26)", schemes=("thesis",),
+           rigid=False, cost=2.10,
+           why_not="the angular correction is the listing's velocity kick after the no-slip impulse of the thesis "
+                   "scheme; the implicit schemes keep rolling by the exact no-slip condition"),
+)
+
+BY_NAME: dict[str, Effect] = {e.name: e for e in EFFECTS}
+NAMES: tuple[str, ...] = tuple(BY_NAME)
+DEFAULT_EFFECTS = ("drag", "inertia", "stretching", "bending", "no_slip")
+
+
+class EffectFlags(NamedTuple):
+    """The effects as compile-time switches of a kernel, one per row of ``EFFECTS``."""
+
+    drag: bool = False
+    inertia: bool = False
+    stretching: bool = False
+    inextensible: bool = False
+    bending: bool = False
+    no_slip: bool = False
+    angular_correction: bool = False
+
+
+assert EffectFlags._fields == NAMES, "EffectFlags has one switch per effect, in table order"
+
+
+def effect_flags(effects: Iterable[str]) -> EffectFlags:
+    """The kernel switches of a set of effect names."""
+    on = set(effects)
+    return EffectFlags(*(name in on for name in NAMES))
+
+
+def scheme_conflict(scheme: str, rigid: bool, effects: Iterable[str]) -> str | None:
+    """Why the effects cannot run on ``scheme`` (the rigid model where ``rigid``), or None."""
+    effects = list(effects)
+    for name in effects:
+        effect = BY_NAME[name]
+        if rigid and not effect.rigid:
+            return (f"the rigid model has no {name.replace('_', ' ')} (it acts only in the chain model); "
+                    "drop one or the other")
+        if not rigid and scheme not in effect.schemes:
+            return effect.why_not
+        for other in effect.excludes:
+            if other in effects:
+                return f"{name} replaces {other}: not both"
+    for effect in EFFECTS:
+        if scheme in effect.required_by and effect.name not in effects and not rigid:
+            return (f"the {scheme} scheme integrates {effect.name} explicitly and needs that effect "
+                    f"(the overdamped limit runs with li-euler or li-bdf2)")
+    return None
+
+
+def explicit_bounds(constants: ElementConstants, effects: Iterable[str]) -> dict[str, float]:
+    """The thesis scheme's stability bounds on dt, by mode, from the effects that have one."""
+    bounds: dict[str, float] = {}
+    for name in effects:
+        bound = BY_NAME[name].explicit_bound
+        if bound is not None:
+            bounds.update(bound(constants))
+    return bounds
+
+
+def cost_factor(effects: Iterable[str]) -> float:
+    """The effects' factor on the cost of an element-step."""
+    factor = 1.0
+    for name in effects:
+        factor *= BY_NAME[name].cost
+    return factor
+
+
+def table() -> list[dict[str, str]]:
+    """The table as text rows, for the documentation and ``fibrerun effects``."""
+    return [{"effect": e.name, "physics": e.physics,
+             "schemes": ", ".join(e.schemes) + (", rigid" if e.rigid else ""),
+             "required by": ", ".join(e.required_by) or "-",
+             "excludes": ", ".join(e.excludes) or "-",
+             "explicit stability bound": (e.explicit_bound.__doc__ or "").split("\n")[0] if e.explicit_bound else "-",
+             "cost": f"x{e.cost:.2f}" if e.cost != 1.0 else "base"} for e in EFFECTS]

@@ -1,0 +1,419 @@
+"""The schemes: how each kind of kernel is keyed, compiled, fed and read.
+
+A scheme owns its kernel key (what makes two compiled kernels differ), its compilation
+(the vector width included), its arguments, its advance and the reading of each fibre's
+outcome; ``fibrerun.simulation.driver`` is one loop over any of them, and the campaign's
+kernel warm-up asks the schemes for their keys. Which scheme runs a scene is the plan's
+``stepper`` (``fibrerun.scenes.resolve.Plan``):
+
+- ``thesis``: the explicit scheme (``fibrerun.kernels.thesis``), for one fibre or a block of
+  ``LANE_BLOCK`` fibres of one N in lockstep;
+- ``implicit``: li-euler and li-bdf2 (``fibrerun.kernels.implicit``), fixed or adaptive steps;
+- ``rigid``: the chain's rigid limit, RK4 on the body state (``fibrerun.kernels.rigid``).
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any, NamedTuple
+
+import numpy as np
+
+from fibrerun._jit import HOT_LOOP_VECTOR_WIDTH, hot_loop_vectorisation
+from fibrerun.kernels.guard import N_EXTREMES, STRAIN_MAX, STRAIN_MIN
+from fibrerun.kernels.implicit import make_implicit_advance, system_size
+from fibrerun.kernels.layout import (
+    BOND_ROW,
+    COEF_ROW,
+    DT_CROT,
+    DT_CTR,
+    INV_CROT,
+    INV_CTR,
+    KG,
+    LANE_BLOCK,
+    N_BODY,
+    N_COEF,
+    N_COUNTERS,
+    N_FAILURE,
+    N_LANE,
+    N_ROWS,
+    N_STATE,
+    N_WORK,
+    ORIENT_T,
+    QUARTERS,
+    STATE_ROW,
+    STEPS,
+    STOP_ANGLE,
+    STOP_QUARTERS,
+    T_SETTLED,
+    THETA,
+    X,
+    Y,
+)
+from fibrerun.kernels.orientation import boundary_direction
+from fibrerun.kernels.rigid import make_rigid_advance
+from fibrerun.kernels.stepping import RUNNING, STOPPED, StepConstants
+from fibrerun.kernels.thesis import make_thesis_advance
+from fibrerun.scenes.resolve import ResolvedScene
+from fibrerun.simulation.summary import KernelOutcome
+
+
+class FibreArrays(NamedTuple):
+    """One fibre's kernel arguments but the step counts, in the order of the implicit and
+    rigid kernels (``make_implicit_advance``); the thesis scheme interleaves them into lanes."""
+
+    state: np.ndarray
+    history: np.ndarray
+    ks: np.ndarray
+    kb: np.ndarray
+    alpha: np.ndarray
+    npi: np.ndarray
+    work: np.ndarray
+    system: np.ndarray
+    consts: StepConstants
+    orient: np.ndarray
+    counters: np.ndarray
+    crossing_t: np.ndarray
+    crossing_defl: np.ndarray
+    extremes: np.ndarray
+    failure: np.ndarray
+
+
+def crossing_slots(resolved: ResolvedScene) -> int:
+    """How many quarter-turn crossing times to keep (at least up to 360 degrees)."""
+    stop = resolved.scene.stop
+    by_angle = math.ceil(stop.angle_deg / 90.0) if stop.angle_deg else 0
+    by_time = math.ceil(resolved.t_end / math.pi) + 4  # a quarter turn takes more than pi
+    return max(4, by_angle if stop.t_end is None else max(by_angle, by_time))
+
+
+def fibre_arrays(resolved: ResolvedScene, history: np.ndarray | None = None,
+                 system: np.ndarray | None = None) -> FibreArrays:
+    """Freshly allocated arguments for one run from the scene's start, with the scheme's
+    own ``history`` and ``system`` (placeholders where it has none)."""
+    n = resolved.elements
+    state, alpha, npi = resolved.initial_state()
+    ks, kb = resolved.bond_constants()
+    orient = np.array([state[X, -1] - state[X, 0], state[Y, -1] - state[Y, 0], 0.0, resolved.dt])
+    counters = np.zeros(N_COUNTERS, dtype=np.int64)
+    counters[QUARTERS] = math.floor(resolved.scene.start.tilt_deg / 90.0)
+    crossing_t = np.full(crossing_slots(resolved), np.nan)
+    extremes = np.zeros(N_EXTREMES)
+    extremes[STRAIN_MIN], extremes[STRAIN_MAX] = math.inf, -math.inf
+    return FibreArrays(state, np.zeros((1, 1)) if history is None else history, ks, kb, alpha, npi,
+                       np.zeros((N_WORK, max(n + 1, 7))), np.zeros(1) if system is None else system,
+                       resolved.step_constants(), orient, counters, crossing_t, np.full_like(crossing_t, np.nan),
+                       extremes, np.zeros(N_FAILURE))
+
+
+class Scheme:
+    """What every scheme provides to the driver (see the module)."""
+
+    name = ""
+
+    def batch_key(self, resolved: ResolvedScene) -> tuple | None:
+        """Scenes with equal keys can share one kernel call; None if the scene runs alone."""
+        return None
+
+    def kernel_key(self, resolved: ResolvedScene, batched: bool = False) -> tuple:
+        """What tells the scheme's compiled kernels apart (``batched``: the block kernel)."""
+        raise NotImplementedError
+
+    def make(self, key: tuple):
+        """The kernel of ``key``, compiled or not."""
+        raise NotImplementedError
+
+    def describe(self, key: tuple) -> str:
+        """The kernel of ``key`` in words."""
+        raise NotImplementedError
+
+    def vectorisation(self, key: tuple) -> tuple[int, int | None]:
+        """The vector width and full-unroll cap the kernel is compiled at (``hot_loop_vectorisation``)."""
+        return HOT_LOOP_VECTOR_WIDTH, None
+
+    def allocate(self, resolveds: list[ResolvedScene], lanes: int = 1) -> Any:
+        """Fresh arguments for the fibres, in ``lanes`` lanes."""
+        raise NotImplementedError
+
+    def advance(self, kernel, args, n_steps: int, t_stop: float) -> None:
+        """Advance every running fibre by ``n_steps`` steps (adaptive: to ``t_stop``), or until
+        one ends."""
+        raise NotImplementedError
+
+    def kernel(self, resolved: ResolvedScene, batched: bool = False):
+        """The scene's kernel, compiled (or loaded from the disk cache) by a call that takes no
+        step, inside ``hot_loop_vectorisation`` whichever way it is first reached, so that the
+        cache never holds a copy built with LLVM's defaults."""
+        key = self.kernel_key(resolved, batched)
+        kernel = self.make(key)
+        if not kernel.signatures:
+            with hot_loop_vectorisation(*self.vectorisation(key)):
+                self.advance(kernel, self.allocate([resolved], LANE_BLOCK if batched else 1), 0, 0.0)
+        return kernel
+
+
+def _effects_text(effects) -> str:
+    return ", ".join(name for name, on in zip(effects._fields, effects) if on)
+
+
+class ThesisLanes(NamedTuple):
+    """The thesis kernel's arguments but ``n_steps`` (see ``make_thesis_advance``): B fibres
+    lane-minor in the arena, per-fibre rows first axis B."""
+
+    arena: np.ndarray
+    consts: StepConstants
+    lane: np.ndarray
+    ends: np.ndarray
+    compass: np.ndarray
+    counters: np.ndarray
+    crossing_t: np.ndarray
+    crossing_defl: np.ndarray
+    extremes: np.ndarray
+    failure: np.ndarray
+    status: np.ndarray
+
+    @property
+    def lanes(self) -> int:
+        return self.status.size
+
+    @property
+    def rows(self) -> np.ndarray:
+        """The arena as its rows (N_ROWS, (N + 1) B), a view."""
+        return self.arena.reshape(N_ROWS, -1)
+
+    @property
+    def state(self) -> np.ndarray:
+        """The state rows (N_STATE, N B), a view into the arena."""
+        rows = self.rows
+        return rows[STATE_ROW:STATE_ROW + N_STATE, :rows.shape[1] - self.lanes]
+
+    def fibre(self, array: np.ndarray, b: int) -> np.ndarray:
+        """Fibre b's part of a lane-minor array (rows kept), as a contiguous copy."""
+        return np.ascontiguousarray(array.reshape(*array.shape[:-1], -1, self.lanes)[..., b])
+
+    def steps(self, b: int) -> int:
+        return int(self.counters[b, STEPS])
+
+    def quarters(self, b: int) -> int:
+        return int(self.counters[b, QUARTERS])
+
+    def time(self, b: int) -> float:
+        return self.steps(b) * self.consts.dt
+
+    def positions(self, b: int) -> np.ndarray:
+        """Fibre b's x, y, theta (3, N)."""
+        return self.fibre(self.state[[X, Y, THETA]], b)
+
+    def outcome(self, b: int, resolved: ResolvedScene) -> KernelOutcome:
+        slots = crossing_slots(resolved)
+        return KernelOutcome(int(self.status[b]), self.fibre(self.state, b), self.counters[b],
+                             self.crossing_t[b, :slots], self.crossing_defl[b, :slots], self.extremes[b],
+                             self.failure[b], self.time(b))
+
+    def alone(self, b: int) -> ThesisLanes:
+        """Fibre b's arguments for the one-fibre kernel, a copy that goes on where it is."""
+        arena = _aligned_zeros(self.arena.size // self.lanes)
+        arena[:] = self.fibre(self.rows, b).ravel()
+        one = slice(b, b + 1)
+        return ThesisLanes(arena, self.consts, self.lane[one].copy(), self.ends[..., one].copy(),
+                           self.compass[:, one].copy(), self.counters[one].copy(), self.crossing_t[one].copy(),
+                           self.crossing_defl[one].copy(), self.extremes[one].copy(), self.failure[one].copy(),
+                           self.status[one].copy())
+
+
+def _aligned_zeros(count: int) -> np.ndarray:
+    """``count`` zeroed float64 that start on a 64-byte cache line. With B a multiple of 8,
+    every row and every lane-shifted view then starts on one too, so no vector load of a
+    block straddles two lines (malloc aligns to 16 bytes only, which made the batch's speed
+    differ from one process to the next by up to 25 %)."""
+    buffer = np.zeros(count + 8)
+    start = (-buffer.ctypes.data % 64) // 8
+    return buffer[start:start + count]
+
+
+def _coefficients(c: StepConstants, n: int) -> np.ndarray:
+    """The per-element coefficient rows (``N_COEF``, n) of a fibre of n elements."""
+    rows = np.empty((N_COEF, n))
+    rows[DT_CTR], rows[DT_CROT], rows[INV_CTR], rows[INV_CROT] = c.dt_ctr, c.dt_crot, c.inv_ctr, c.inv_crot
+    rows[KG] = c.kg
+    return rows
+
+
+class ThesisScheme(Scheme):
+    """The thesis's explicit scheme; fibres of one N, dt and effects batch into blocks."""
+
+    name = "thesis"
+
+    def batch_key(self, resolved: ResolvedScene) -> tuple:
+        """What must agree within a batch; fibre constants and kinks, fluid, start and stop may differ."""
+        scene = resolved.scene
+        return (resolved.elements, resolved.dt, resolved.plan.effects, resolved.plan.solver,
+                float(resolved.constants.pi), scene.guard.max_abs_strain, scene.record.every if scene.record else None)
+
+    def kernel_key(self, resolved: ResolvedScene, batched: bool = False) -> tuple:
+        plan = resolved.plan
+        return (self.name, plan.effects, plan.solver == "listing", resolved.elements if batched else 0)
+
+    def make(self, key: tuple):
+        return make_thesis_advance(*key[1:])
+
+    def describe(self, key: tuple) -> str:
+        _, effects, listing, elements = key
+        return (f"thesis scheme, {f'a block of {LANE_BLOCK} fibres of N = {elements}' if elements else 'one fibre'}, "
+                f"{'printed' if listing else 'exact'} tridiagonal solve; {_effects_text(effects)}")
+
+    def vectorisation(self, key: tuple) -> tuple[int, int | None]:
+        """One fibre: the common width. A block: one vector across its ``LANE_BLOCK`` fibres
+        (batch at N = 60: 4.8 -> 4.1 ns per element-step against 4 doubles), loops kept as
+        loops, except with the angular correction, whose bond loop calls ``atan`` lane by lane
+        and runs faster at the common width (10.4 against 12.7)."""
+        effects, block = key[1], key[3] > 0
+        if not block:
+            return HOT_LOOP_VECTOR_WIDTH, None
+        return (HOT_LOOP_VECTOR_WIDTH if effects.angular_correction else LANE_BLOCK), LANE_BLOCK - 1
+
+    def allocate(self, resolveds: list[ResolvedScene], lanes: int = 1) -> ThesisLanes:
+        """Fibres of one batch key from their starts, in ``lanes`` lanes: those beyond the
+        fibres carry a copy of the first fibre, marked STOPPED, so that the kernel steps them
+        but ignores them."""
+        singles = [fibre_arrays(r) for r in resolveds]
+        fibres = singles + [singles[0]] * (lanes - len(singles))
+        n = resolveds[0].elements
+        arena = _aligned_zeros(N_ROWS * (n + 1) * lanes)
+        rows = arena.reshape(N_ROWS, -1)
+
+        def interleave(first_row: int, rows_of_fibre: list[np.ndarray]) -> None:
+            count, length = rows_of_fibre[0].shape
+            rows[first_row:first_row + count, :length * lanes] = np.stack(rows_of_fibre, axis=-1).reshape(count, -1)
+
+        interleave(STATE_ROW, [a.state for a in fibres])
+        interleave(COEF_ROW, [_coefficients(a.consts, n) for a in fibres])
+        interleave(BOND_ROW, [np.stack([a.ks, a.kb, a.alpha, a.npi]) for a in fibres])
+        lane = np.empty((lanes, N_LANE))
+        for b, a in enumerate(fibres):
+            c = a.consts
+            lane[b, T_SETTLED], lane[b, STOP_ANGLE], lane[b, STOP_QUARTERS] = c.t_settled, c.stop_angle, c.stop_quarters
+        slots = max(a.crossing_t.size for a in fibres)
+        ends = np.zeros((2, 2, lanes))
+        ends[0] = np.array([a.orient[:2] for a in fibres]).T
+        quarters = [int(a.counters[QUARTERS]) for a in fibres]
+        compass = np.array([[*boundary_direction(q + 1), *boundary_direction(q)] for q in quarters]).T
+        status = np.zeros(lanes, dtype=np.int64)
+        status[len(singles):] = STOPPED
+
+        def padded(array):
+            return np.concatenate([array, np.full(slots - array.size, np.nan)])
+
+        return ThesisLanes(
+            arena, singles[0].consts, lane, ends, np.ascontiguousarray(compass),
+            np.stack([a.counters for a in fibres]), np.stack([padded(a.crossing_t) for a in fibres]),
+            np.stack([padded(a.crossing_defl) for a in fibres]), np.stack([a.extremes for a in fibres]),
+            np.stack([a.failure for a in fibres]), status)
+
+    def advance(self, kernel, args: ThesisLanes, n_steps: int, t_stop: float) -> None:
+        kernel(*args, n_steps)
+
+
+class FibreLanes(NamedTuple):
+    """One fibre of an implicit or rigid scheme: its arguments, and its status (one lane)."""
+
+    args: FibreArrays
+    status: np.ndarray
+    adaptive: bool
+
+    @property
+    def state(self) -> np.ndarray:
+        return self.args.state
+
+    def steps(self, b: int = 0) -> int:
+        return int(self.args.counters[STEPS])
+
+    def quarters(self, b: int = 0) -> int:
+        return int(self.args.counters[QUARTERS])
+
+    def time(self, b: int = 0) -> float:
+        return float(self.args.orient[ORIENT_T]) if self.adaptive else self.steps() * self.args.consts.dt
+
+    def positions(self, b: int = 0) -> np.ndarray:
+        return self.args.state[[X, Y, THETA]].copy()
+
+    def outcome(self, b: int, resolved: ResolvedScene) -> KernelOutcome:
+        a = self.args
+        return KernelOutcome(int(self.status[0]), a.state, a.counters, a.crossing_t, a.crossing_defl, a.extremes,
+                             a.failure, self.time())
+
+
+class _OneFibreScheme(Scheme):
+    """Schemes whose kernels take one fibre's ``FibreArrays``."""
+
+    def history(self, resolved: ResolvedScene) -> np.ndarray | None:
+        return None
+
+    def system(self, resolved: ResolvedScene) -> np.ndarray | None:
+        return None
+
+    def allocate(self, resolveds: list[ResolvedScene], lanes: int = 1) -> FibreLanes:
+        if len(resolveds) != 1 or lanes != 1:
+            raise ValueError(f"the {self.name} scheme advances one fibre at a time")
+        r = resolveds[0]
+        return FibreLanes(fibre_arrays(r, self.history(r), self.system(r)), np.zeros(1, dtype=np.int64),
+                          r.plan.adaptive)
+
+    def advance(self, kernel, lanes: FibreLanes, n_steps: int, t_stop: float) -> None:
+        lanes.status[0] = kernel(*lanes.args, n_steps, t_stop)
+
+
+class ImplicitScheme(_OneFibreScheme):
+    """li-euler and li-bdf2: one banded saddle-point solve a step, fixed or adaptive steps."""
+
+    name = "implicit"
+
+    def kernel_key(self, resolved: ResolvedScene, batched: bool = False) -> tuple:
+        plan = resolved.plan
+        return (self.name, plan.scheme == "li-bdf2", plan.effects, plan.adaptive)
+
+    def make(self, key: tuple):
+        return make_implicit_advance(*key[1:])
+
+    def describe(self, key: tuple) -> str:
+        _, bdf2, effects, adaptive = key
+        return f"{'li-bdf2' if bdf2 else 'li-euler'}{', adaptive' if adaptive else ''}; {_effects_text(effects)}"
+
+    def history(self, resolved: ResolvedScene) -> np.ndarray:
+        return np.zeros((N_STATE, resolved.elements))
+
+    def system(self, resolved: ResolvedScene) -> np.ndarray:
+        return np.zeros(system_size(resolved.elements, resolved.plan.effects.inextensible))
+
+
+class RigidScheme(_OneFibreScheme):
+    """The rigid limit: RK4 on the 6-number body state in ``history``."""
+
+    name = "rigid"
+
+    def kernel_key(self, resolved: ResolvedScene, batched: bool = False) -> tuple:
+        return (self.name, resolved.plan.effects.inertia)
+
+    def make(self, key: tuple):
+        return make_rigid_advance(*key[1:])
+
+    def describe(self, key: tuple) -> str:
+        return f"rigid body (RK4), {'with' if key[1] else 'without'} inertia"
+
+    def history(self, resolved: ResolvedScene) -> np.ndarray:
+        """The body state (x_c, y_c, phi, u_c, v_c, phi') of the straight start, and its angle."""
+        state, _, _ = resolved.initial_state()
+        history = np.zeros((2, max(resolved.elements, N_BODY)))
+        phi0 = math.radians(resolved.scene.start.tilt_deg)
+        history[0, :3] = state[X].mean(), state[Y].mean(), phi0
+        history[1, 0] = phi0
+        return history
+
+
+SCHEMES: dict[str, Scheme] = {s.name: s for s in (ThesisScheme(), ImplicitScheme(), RigidScheme())}
+"""The schemes by the plan's ``stepper``."""
+
+
+def scheme_of(resolved: ResolvedScene) -> Scheme:
+    """The scheme that advances the scene."""
+    return SCHEMES[resolved.plan.stepper]

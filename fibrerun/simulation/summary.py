@@ -1,0 +1,267 @@
+"""The summary of one run, in one typed schema: every key a run produces, its Arrow type,
+its unit and what it means. The schema generates the results store's columns
+(``fibrerun.campaigns.store``), the order of ``fibrerun run --json`` and the text summary.
+
+Units: t* = tG, lengths in a_o unless "fibre lengths" (L = 2N a_o), velocities in a_o G.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterable
+from dataclasses import dataclass
+from typing import Any, NamedTuple
+
+import numpy as np
+import pyarrow as pa
+
+from fibrerun.kernels.guard import (
+    BOND_STRAIN,
+    DEFLECTION_MAX,
+    PROFILE_MAX,
+    RELATIVE_SPEED_MAX,
+    STRAIN_MAX,
+    STRAIN_MIN,
+    TIP_EDGE_SLIP_X_MAX,
+)
+from fibrerun.kernels.implicit import SINGULAR
+from fibrerun.kernels.layout import REJECTED, STEPS, X, Y
+from fibrerun.kernels.stepping import DIVERGED, STOPPED
+from fibrerun.scenes.resolve import ResolvedScene
+from fibrerun.simulation.results import NumericalInstability
+from fibrerun.version import __version__
+
+
+@dataclass(frozen=True)
+class Field:
+    """One key of a summary or result row: its Arrow type, unit, meaning, and the label it
+    has in the text summary (None: not listed there)."""
+
+    name: str
+    type: pa.DataType
+    unit: str | None = None
+    doc: str = ""
+    label: str | None = None
+
+    def arrow(self) -> pa.Field:
+        return pa.field(self.name, self.type, metadata={"unit": self.unit} if self.unit else None)
+
+
+F, I, S = pa.float64(), pa.int64(), pa.string()
+FLOATS = pa.list_(F)
+
+NAMED_ANGLES = tuple(range(90, 721, 90))
+"""The crossings with a key of their own, t90 ... t720 (two turns); ``crossing_times`` has all."""
+
+
+
+def _crossing(angle: int) -> Field:
+    return Field(f"t{angle}", F, "t*", f"first time the end-to-end vector's phi (clockwise from +y) passes {angle} "
+                 "deg, step-resolved (interpolated within the step)")
+
+
+SUMMARY: tuple[Field, ...] = (
+    *(_crossing(a) for a in NAMED_ANGLES[:4]),
+    Field("TG", F, "t*", "the period TG = 2 (t360 - t180) (App. E)", "TG = 2 (t360 - t180)"),
+    Field("deflection_at_180", F, "fibre lengths", "largest distance of an element from the end-to-end chord as "
+          "phi passes 180 deg", "deflection at 180 deg"),
+    Field("max_deflection", F, "fibre lengths", "largest chord deflection over the run", "max deflection"),
+    Field("steps", I, "steps", "time steps taken"),
+    Field("status", S, None, "ok, or diverged (the guard fired: see error)"),
+    Field("wall_s", F, "s", "kernel time of the run (a batched fibre's share of its batch)"),
+    Field("compile_s", F, "s", "compiling or loading the run's kernel"),
+    Field("error", S, None, "why a run diverged (or failed, in a campaign)"),
+    Field("stop_reason", S, None, "angle (phi reached stop.angle_deg), t_end, or diverged"),
+    *(_crossing(a) for a in NAMED_ANGLES[4:]),
+    Field("crossing_times", FLOATS, "t*", "every quarter-turn crossing reached: phi = 90, 180, 270, ... deg"),
+    Field("quadrant_times", FLOATS, "t*", "the time each quarter turn took (at least four, None where not reached)"),
+    Field("deflection_at_crossings", FLOATS, "fibre lengths", "the chord deflection at each crossing"),
+    Field("max_relative_speed", F, "a_o G", "largest speed of a tip relative to the fluid at its centre, after the "
+          "start-up transient", "max relative speed"),
+    Field("max_tip_edge_slip_x", F, "a_o G", "largest x slip of a tip element's outer edge against the fluid "
+          "(Sec. 3.4's relative speed)", "max tip-edge x slip"),
+    Field("max_profile_pct", F, "% of the midpoint length", "largest y extent, 100 (max y - min y) / 2 (N - 1), "
+          "after the first alignment", "max profile"),
+    Field("strain_min", F, "1", "least bond strain (l - 2) / 2 over the run", "bond strain, least"),
+    Field("strain_max", F, "1", "largest bond strain over the run", "bond strain, largest"),
+    Field("centroid_lag", F, "fibre lengths", "the centroid's lag behind the fluid at its start height, "
+          "(y_c0 t - (x_c - x_c0)) / L", "centroid lag"),
+    Field("t_final", F, "t*", "where the run ended"),
+    Field("steps_rejected", I, "steps", "adaptive steps rejected by the error control"),
+    Field("element_steps", I, "element-steps", "steps times N, the unit of cost"),
+    Field("lanes", I, "fibres", "fibres advanced together in the run's kernel"),
+    Field("scheme", S, None, "the integrator: thesis, li-euler or li-bdf2 (the scene's; the rigid model takes RK4)"),
+    Field("dt", F, "t*", "the fixed step used (None for adaptive steps)"),
+    Field("dt_mean", F, "t*", "t_final over steps: the step actually used, on average"),
+    Field("adaptive_tol", F, "fibre lengths", "the local error per step of adaptive stepping"),
+    Field("motion_model", S, None, "chain or rigid"),
+    Field("motion_reason", S, None, "why that motion model ran"),
+    Field("scene_hash", S, None, "the scene's identity (``fibrerun.scenes.resolve.scene_hash``)"),
+    Field("fibrerun_version", S),
+    Field("N", I, "elements", "elements N, the cylindrical aspect ratio r_c"),
+    Field("k_el", F, "1", "E / (eta G) (Eq. 2.34)"),
+    Field("Re_p", F, "1", "particle Reynolds number a_o^2 rho_e G / eta"),
+    Field("wall_ratio", F, "1", "a* = a_i / a_o (Eq. 2.33)"),
+    Field("density_ratio", F, "1", "S_fw = rho_fw / rho_f"),
+    Field("C_tr", F, "1", "m_e G / (a_o eta) (Eq. 2.30)"),
+    Field("C_rot", F, "1", "I_e G / (a_o^3 eta) (Eq. 2.31)"),
+    Field("k_s", F, "1", "k_s* (Eq. 2.35)"),
+    Field("k_b", F, "1", "k_b* (Eq. 2.37)"),
+    Field("B_342", F, "1", "bending number of Eq. 3.42 as tabulated"),
+    Field("B_343", F, "1", "bending number of Eq. 3.43 (Forgacs and Mason)"),
+    Field("stable_dt", F, "t*", "the thesis scheme's stability bound on dt (None for the others)"),
+)
+KEYS: tuple[str, ...] = tuple(f.name for f in SUMMARY)
+BY_KEY: dict[str, Field] = {f.name: f for f in SUMMARY}
+
+
+class UnknownKeys(KeyError):
+    """A row with keys its schema does not have, or without keys it must have."""
+
+
+def checked(row: dict[str, Any], keys: Iterable[str]) -> dict[str, Any]:
+    """``row`` if its keys are exactly ``keys``; else ``UnknownKeys`` naming the difference."""
+    keys = tuple(keys)
+    extra, missing = set(row) - set(keys), set(keys) - set(row)
+    if extra or missing:
+        raise UnknownKeys(f"unknown keys {sorted(extra)}" * bool(extra) + " " * bool(extra and missing)
+                          + f"missing keys {sorted(missing)}" * bool(missing))
+    return row
+
+
+class KernelOutcome(NamedTuple):
+    """What an advance kernel left behind for one fibre (its return code, final state (6, N),
+    counters, crossing times and deflections, running extremes, failure record) and the time
+    it reached."""
+
+    code: int
+    state: np.ndarray
+    counters: np.ndarray
+    crossing_t: np.ndarray
+    crossing_defl: np.ndarray
+    extremes: np.ndarray
+    failure: np.ndarray
+    t_final: float
+
+
+def _finite_or_none(value: float) -> float | None:
+    return float(value) if math.isfinite(value) else None
+
+
+def crossing_summary(crossing_t: np.ndarray, crossing_defl: np.ndarray) -> dict[str, Any]:
+    """Observables of the crossing times: t90 ... t720, every crossing, the quadrant times
+    (always to 360 degrees), TG = 2 (t360 - t180) (App. E) and the deflections."""
+    reached = np.flatnonzero(np.isfinite(crossing_t))
+    last = max(4, int(reached[-1]) + 1 if reached.size else 0)
+    out: dict[str, Any] = {f"t{a}": _finite_or_none(crossing_t[k]) if k < crossing_t.size else None
+                           for k, a in enumerate(NAMED_ANGLES)}
+    times = np.concatenate([[0.0], crossing_t[:last]])
+    tg = 2.0 * (crossing_t[3] - crossing_t[1]) if crossing_t.size >= 4 else math.nan
+    out["TG"] = _finite_or_none(tg)
+    out["deflection_at_180"] = _finite_or_none(crossing_defl[1]) if crossing_defl.size > 1 else None
+    out["crossing_times"] = [float(t) for t in crossing_t[:reached[-1] + 1]] if reached.size else []
+    out["quadrant_times"] = [_finite_or_none(d) for d in np.diff(times)]
+    out["deflection_at_crossings"] = [_finite_or_none(d) for d in crossing_defl[:last]]
+    return out
+
+
+def centroid_lag(x0, y0, x, t: float, fibre_length: float) -> float:
+    """Lag behind the fluid at the start height: (yc0 t - (xc - xc0)) / L, in fibre lengths
+    (Trial 1(c), Sec. 3.2.1: once up to speed, ``yc C_tr / 6 pi`` / L)."""
+    return float((np.mean(y0) * t - (np.mean(x) - np.mean(x0))) / fibre_length)
+
+
+def instability(outcome: KernelOutcome) -> NumericalInstability | None:
+    """The instability that ended a diverged run, from its failure record."""
+    if outcome.code != DIVERGED:
+        return None
+    f = outcome.failure
+    quantity = {BOND_STRAIN: "bond strain", SINGULAR: "singular implicit system"}.get(f[4], "non-finite state")
+    return NumericalInstability(float(f[0]), int(f[1]), int(f[2]), quantity, float(f[3]))
+
+
+def summarise(resolved: ResolvedScene, outcome: KernelOutcome, wall_s: float, compile_s: float,
+              lanes: int) -> dict[str, Any]:
+    """The summary of one run (keys and order of ``SUMMARY``)."""
+    plan = resolved.plan
+    extremes = outcome.extremes
+    steps = int(outcome.counters[STEPS])
+    unstable = instability(outcome)
+    initial, _, _ = resolved.initial_state()
+    summary: dict[str, Any] = {
+        **crossing_summary(outcome.crossing_t, outcome.crossing_defl),
+        "max_deflection": float(extremes[DEFLECTION_MAX]),
+        "steps": steps,
+        "status": "diverged" if unstable else "ok",
+        "wall_s": wall_s,
+        "compile_s": compile_s,
+        "error": str(unstable) if unstable else None,
+        "stop_reason": "diverged" if unstable else ("angle" if outcome.code == STOPPED else "t_end"),
+        "max_relative_speed": float(extremes[RELATIVE_SPEED_MAX]),
+        "max_tip_edge_slip_x": float(extremes[TIP_EDGE_SLIP_X_MAX]),
+        "max_profile_pct": 100.0 * float(extremes[PROFILE_MAX]),
+        "strain_min": _finite_or_none(extremes[STRAIN_MIN]),
+        "strain_max": _finite_or_none(extremes[STRAIN_MAX]),
+        "centroid_lag": centroid_lag(initial[X], initial[Y], outcome.state[X], outcome.t_final, resolved.fibre_length),
+        "t_final": outcome.t_final,
+        "steps_rejected": int(outcome.counters[REJECTED]),
+        "element_steps": steps * resolved.elements,
+        "lanes": lanes,
+        "scheme": plan.scheme,
+        "dt": None if plan.adaptive else resolved.dt,
+        "dt_mean": outcome.t_final / steps if steps else None,
+        "adaptive_tol": resolved.scene.integrator.adaptive.tol if plan.adaptive else None,
+        "motion_model": plan.motion,
+        "motion_reason": plan.motion_reason,
+        "scene_hash": resolved.hash,
+        "fibrerun_version": __version__,
+        **resolved.describe(),
+    }
+    checked(summary, KEYS)
+    return {k: summary[k] for k in KEYS}
+
+
+def format_number(value, digits: int = 5) -> str:
+    """Numbers to ``digits`` significant figures; None and NaN as '-'."""
+    if value is None or (isinstance(value, float) and value != value):
+        return "-"
+    if isinstance(value, float):
+        return f"{value:.{digits}g}"
+    return str(value)
+
+
+def _time(value) -> str:
+    return "-" if value is None else f"{value:.4f}"
+
+
+GROUP_KEYS = ("N", "k_el", "Re_p", "wall_ratio", "C_tr", "C_rot", "B_342", "B_343")
+
+
+def format_summary(summary: dict[str, Any], source: str) -> str:
+    """The readable summary of one run: the groups, what ran, the crossings, then every
+    field of ``SUMMARY`` that has a label, with its unit."""
+    s = summary
+    lines = [
+        f"fibrerun {s['fibrerun_version']}  {source}  (scene {s['scene_hash']})",
+        "  " + "  ".join(f"{k} = {format_number(s[k])}" for k in GROUP_KEYS),
+        f"  {s['motion_model']} model ({s['motion_reason']}), scheme {s['scheme']}, "
+        + (f"adaptive tol = {format_number(s['adaptive_tol'])} ({s['steps_rejected']} steps rejected, mean dt = "
+           f"{format_number(s['dt_mean'], 3)})" if s["adaptive_tol"] else f"dt = {format_number(s['dt'])}")
+        + f", {s['steps']} steps to t* = {format_number(s['t_final'])} (stopped by {s['stop_reason']})",
+        "",
+        "  angle   t*        quadrant",
+    ]
+    crossings = s["crossing_times"]
+    for k, quadrant in enumerate(s["quadrant_times"]):
+        lines.append(f"  {90 * (k + 1):>4}   {_time(crossings[k] if k < len(crossings) else None):>9}  {_time(quadrant):>9}")
+    lines.append("")
+    for field in SUMMARY:
+        if field.label:
+            lines.append(f"  {field.label:<26}{format_number(s[field.name]):<12} {field.unit}")
+    lines += [
+        "",
+        f"  status {s['status']}" + (f": {s['error']}" if s["error"] else ""),
+        f"  wall {s['wall_s']:.3f} s ({1e9 * s['wall_s'] / max(1, s['element_steps']):.1f} ns per element-step), "
+        f"compile/load {s['compile_s']:.2f} s",
+    ]
+    return "\n".join(lines)

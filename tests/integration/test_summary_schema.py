@@ -1,0 +1,114 @@
+"""One typed summary schema: every scene the schema accepts gives a summary with exactly its
+keys, which the store writes and reads back unchanged; an unknown key is refused."""
+
+import datetime as dt
+import json
+import math
+
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, assume, given, settings
+from hypothesis import strategies as st
+
+from fibrerun import SceneError, load_scene, run_scene
+from fibrerun.campaigns.provenance import PROVENANCE, provenance
+from fibrerun.campaigns.store import SCHEMA, ResultStore, scene_row
+from fibrerun.simulation.summary import KEYS, SUMMARY, UnknownKeys, format_summary
+
+EFFECT_SETS = [
+    ["drag", "inertia", "stretching", "bending", "no_slip"],
+    ["drag", "inertia", "stretching", "bending", "no_slip", "angular_correction"],
+    ["drag", "inertia", "inextensible", "bending", "no_slip"],
+    ["drag", "stretching", "bending", "no_slip"],
+]
+
+fibres = st.one_of(
+    st.builds(lambda n, k, re: {"elements": n, "k_el": k, "Re_p": re},
+              st.integers(3, 12), st.floats(50.0, 5e4), st.floats(0.01, 0.5)),
+    st.builds(lambda n, e, wall: {"elements": n, "outer_radius": 1e-4, "wall_ratio": wall, "wall_density": 1500.0,
+                                  "youngs_modulus": e},
+              st.integers(3, 12), st.floats(10.0, 1e4), st.floats(0.0, 0.8)),
+    st.builds(lambda n, ei, t: {"elements": n, "bending_stiffness": ei, "diameter": 4e-5, "wall_thickness": t,
+                                "wall_density": 1500.0},
+              st.integers(3, 12), st.floats(1e-16, 1e-13), st.floats(2e-6, 2e-5)),
+)
+FLUID = {"viscosity": 1e-3, "density": 1000.0, "shear_rate": 10.0}
+integrators = st.one_of(
+    st.builds(lambda dt, solver: {"scheme": "thesis", "dt": dt, "tridiagonal": solver},
+              st.sampled_from([1e-4, "auto"]), st.sampled_from(["exact", "listing"])),
+    st.builds(lambda scheme, dt: {"scheme": scheme, "dt": dt}, st.sampled_from(["li-euler", "li-bdf2"]),
+              st.sampled_from([0.01, "auto"])),
+    st.just({"scheme": "li-euler", "adaptive": {"tol": 1e-5}}),
+    st.none(),
+)
+
+
+@st.composite
+def scenes(draw):
+    fibre = draw(fibres)
+    scene = {"fibre": fibre, "effects": draw(st.sampled_from(EFFECT_SETS)),
+             "motion": draw(st.sampled_from(["chain", "chain", "rigid", "auto"])),
+             "start": {"tilt_deg": draw(st.sampled_from([0.0, 30.0, -45.0]))},
+             "stop": draw(st.sampled_from([{"t_end": 0.3}, {"angle_deg": 10.0, "t_end": 0.3}])),
+             "record": draw(st.sampled_from([None, {"every": 0.1}]))}
+    if "k_el" not in fibre:
+        scene["fluid"] = FLUID
+    integrator = draw(integrators)
+    if integrator is not None:
+        scene["integrator"] = integrator
+    return scene
+
+
+def _missing(value) -> bool:
+    """None as written, or as pandas reads a null back (NaN, or None)."""
+    return value is None or (isinstance(value, float) and math.isnan(value))
+
+
+def _same(written, read) -> bool:
+    """The value read back is the one written: bit for bit, nulls as nulls, lists entry by entry."""
+    if isinstance(read, np.ndarray):
+        read = read.tolist()
+    elif hasattr(read, "item"):
+        read = read.item()
+    if isinstance(written, list):
+        return isinstance(read, list) and len(written) == len(read) and all(map(_same, written, read))
+    if _missing(written):
+        return _missing(read)
+    return type(written)(read) == written if isinstance(read, (int, float)) else read == written
+
+
+@settings(max_examples=30, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(scene=scenes())
+def test_every_accepted_scene_gives_a_summary_the_store_reads_back_unchanged(tmp_path_factory, scene):
+    try:
+        resolved = load_scene(scene)
+    except SceneError:
+        assume(False)
+    result = run_scene(resolved)
+    summary = result.summary
+    assert list(summary) == list(KEYS)
+    json.dumps(summary, allow_nan=False)
+    format_summary(summary, "generated")
+    store = ResultStore(tmp_path_factory.mktemp("store"))
+    now = dt.datetime.now(dt.timezone.utc).replace(microsecond=0)
+    row = {"campaign": "c", "trial": "t", "job_id": resolved.hash, "params": None, **summary, **provenance(),
+           **scene_row(resolved.scene), "started_at": now, "finished_at": now}
+    store.prepare("name: c\n")
+    store.write(row, {"campaign": "c"})
+    back = store.read().iloc[0].to_dict()
+    for key in KEYS:
+        assert _same(summary[key], back[key]), (key, summary[key], back[key])
+
+
+def test_every_summary_key_and_provenance_key_is_a_column_with_its_type():
+    for field in (*SUMMARY, *PROVENANCE):
+        assert SCHEMA.field(field.name).type == field.type, field.name
+    assert SCHEMA.field("t90").metadata == {b"unit": b"t*"}
+
+
+def test_a_row_with_an_unknown_key_is_refused(tmp_path):
+    store = ResultStore(tmp_path)
+    store.prepare("name: c\n")
+    with pytest.raises(UnknownKeys, match="t810"):
+        store.write({"job_id": "x", "status": "ok", "t810": 1.0}, {})
+    assert not list(store.results_dir.glob("*.parquet"))
