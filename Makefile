@@ -4,7 +4,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed-stamp
 
-.PHONY: setup run reproduce test test-slow bench report clean
+.PHONY: setup run reproduce test lint test-slow bench report docs clean
 
 THESIS_CAMPAIGNS := $(addprefix campaigns/,series1.yaml series2.yaml series3.yaml series4.yaml bending.yaml)
 
@@ -25,9 +25,14 @@ run: $(STAMP)
 reproduce: $(STAMP)
 	$(BIN)/fibrerun campaign $(THESIS_CAMPAIGNS)
 
-## The test suite (the long thesis runs, marked slow, are left to test-slow).
-test: $(STAMP)
+## Lint, format check and type check, then the test suite (the long thesis runs, marked slow, are left to test-slow).
+test: $(STAMP) lint
 	$(BIN)/python -m pytest
+
+lint: $(STAMP)
+	$(BIN)/ruff check fibrerun tests benchmarks docs
+	$(BIN)/ruff format --check fibrerun tests benchmarks docs
+	$(BIN)/mypy
 
 test-slow: $(STAMP)
 	$(BIN)/python -m pytest -m slow
@@ -35,6 +40,17 @@ test-slow: $(STAMP)
 ## The thesis reproduced: runs what is not yet computed, then writes reports/thesis.{md,html} and figures.
 report: $(STAMP)
 	$(BIN)/fibrerun report
+
+## The documentation: the reference pages generated from the code, then the site (site/index.html).
+DOCS_STAMP := $(VENV)/.docs-stamp
+
+$(DOCS_STAMP): $(STAMP)
+	$(BIN)/python -m pip install --quiet -e '.[docs]'
+	touch $@
+
+docs: $(DOCS_STAMP)
+	$(BIN)/python docs/gen_reference.py
+	$(BIN)/mkdocs build --strict
 
 bench: $(STAMP)
 	$(BIN)/python benchmarks/bench_kernels.py
@@ -44,4 +60,4 @@ bench: $(STAMP)
 	$(BIN)/python benchmarks/bench_reproduction.py
 
 clean:
-	rm -rf $(VENV) build *.egg-info .pytest_cache .hypothesis
+	rm -rf $(VENV) build *.egg-info .pytest_cache .hypothesis site docs/reference

@@ -18,8 +18,14 @@ BASE_EFFECTS = ["drag", "inertia", "stretching", "bending", "no_slip"]
 
 
 def variant(n, scheme, dt, effects=BASE_EFFECTS, record=None, motion="chain", t_end=20.0):
-    return {"fibre": {"elements": n, "k_el": 1e4, "Re_p": 0.1}, "effects": effects, "motion": motion,
-            "integrator": {"scheme": scheme, "dt": dt}, "stop": {"t_end": t_end}, "record": record}
+    return {
+        "fibre": {"elements": n, "k_el": 1e4, "Re_p": 0.1},
+        "effects": effects,
+        "motion": motion,
+        "integrator": {"scheme": scheme, "dt": dt},
+        "stop": {"t_end": t_end},
+        "record": record,
+    }
 
 
 VARIANTS = {
@@ -27,7 +33,9 @@ VARIANTS = {
     "thesis, angular correction": variant(60, "thesis", 2e-4, BASE_EFFECTS + ["angular_correction"]),
     "thesis, recording every 0.01": variant(60, "thesis", 2e-4, record={"every": 0.01}),
     "li-bdf2, springs": variant(60, "li-bdf2", 0.01, t_end=200.0),
-    "li-bdf2, inextensible": variant(60, "li-bdf2", 0.01, ["drag", "inertia", "inextensible", "bending", "no_slip"], t_end=200.0),
+    "li-bdf2, inextensible": variant(
+        60, "li-bdf2", 0.01, ["drag", "inertia", "inextensible", "bending", "no_slip"], t_end=200.0
+    ),
     "li-bdf2, overdamped": variant(60, "li-bdf2", 0.01, ["drag", "stretching", "bending", "no_slip"], t_end=200.0),
     "rigid (RK4)": variant(60, "thesis", 2e-4, motion="rigid", t_end=2000.0),
 }

@@ -40,8 +40,12 @@ CASES = [  # (label, N, k_el, dt, angular correction)
 
 def scene(n, k_el, dt, corr, t_end):
     effects = ["drag", "inertia", "stretching", "bending", "no_slip"] + (["angular_correction"] if corr else [])
-    return {"fibre": {"elements": n, "k_el": k_el, "Re_p": 0.15}, "effects": effects,
-            "integrator": {"dt": dt}, "stop": {"t_end": t_end}}
+    return {
+        "fibre": {"elements": n, "k_el": k_el, "Re_p": 0.15},
+        "effects": effects,
+        "integrator": {"dt": dt},
+        "stop": {"t_end": t_end},
+    }
 
 
 def ours(n, k_el, dt, corr, steps):
@@ -63,11 +67,18 @@ def ours_batched(n, k_el, dt, corr, steps, lanes):
 
 def cold_compile_s(n, k_el, dt, corr):
     """compile_s of a one-step run in a fresh process with an empty Numba cache."""
-    code = ("import json,sys; from fibrerun import load_scene, run_scene; "
-            f"print(json.dumps(run_scene(load_scene({scene(n, k_el, dt, corr, dt)!r})).summary['compile_s']))")
+    code = (
+        "import json,sys; from fibrerun import load_scene, run_scene; "
+        f"print(json.dumps(run_scene(load_scene({scene(n, k_el, dt, corr, dt)!r})).summary['compile_s']))"
+    )
     with tempfile.TemporaryDirectory() as cache:
-        out = subprocess.run([sys.executable, "-c", code], env={**os.environ, "NUMBA_CACHE_DIR": cache},
-                             capture_output=True, text=True, check=True)
+        out = subprocess.run(
+            [sys.executable, "-c", code],
+            env={**os.environ, "NUMBA_CACHE_DIR": cache},
+            capture_output=True,
+            text=True,
+            check=True,
+        )
     return json.loads(out.stdout)
 
 
@@ -81,9 +92,24 @@ def build_listing() -> Path | None:
 
 
 def listing(exe, n, k_el, dt, corr, steps):
-    out = subprocess.run([str(exe), f"n={n}", f"kel={k_el}", "ao=1e-5", "G=1000", "rhofw=1500", f"delta={dt}",
-                          f"steps={steps}", f"corr={int(corr)}", "thomas=full", "amprho=wall"],
-                         capture_output=True, text=True, check=True).stdout
+    out = subprocess.run(
+        [
+            str(exe),
+            f"n={n}",
+            f"kel={k_el}",
+            "ao=1e-5",
+            "G=1000",
+            "rhofw=1500",
+            f"delta={dt}",
+            f"steps={steps}",
+            f"corr={int(corr)}",
+            "thomas=full",
+            "amprho=wall",
+        ],
+        capture_output=True,
+        text=True,
+        check=True,
+    ).stdout
     return float(re.search(r"ns_per_step_wall=\s*([0-9.]+)", out).group(1))
 
 
@@ -96,10 +122,14 @@ def main() -> None:
     from fibrerun.kernels.layout import LANE_BLOCK
 
     exe = build_listing()
-    print(f"# {os.uname().nodename}: {os.cpu_count()} cores; baseline: "
-          + (f"gfortran -O3 -march=native {LISTING_SOURCE.name}" if exe else "not available (no gfortran or ../shared)"))
-    header = (f"{'case':<12} {'cold compile s':>14} {'ns/step':>9} {'listing ns/step':>15} {'ratio':>6} "
-              f"{'batched ns/elem-step':>20} {'listing ns/elem-step':>20} {'ratio':>6}")
+    print(
+        f"# {os.uname().nodename}: {os.cpu_count()} cores; baseline: "
+        + (f"gfortran -O3 -march=native {LISTING_SOURCE.name}" if exe else "not available (no gfortran or ../shared)")
+    )
+    header = (
+        f"{'case':<12} {'cold compile s':>14} {'ns/step':>9} {'listing ns/step':>15} {'ratio':>6} "
+        f"{'batched ns/elem-step':>20} {'listing ns/elem-step':>20} {'ratio':>6}"
+    )
     print(header)
     print("-" * len(header))
     for label, n, k_el, dt, corr in CASES:
@@ -115,10 +145,14 @@ def main() -> None:
                 theirs.append(listing(exe, n, k_el, dt, corr, steps))
         m, bt = statistics.median(mine), statistics.median(batched)
         t = statistics.median(theirs) if theirs else float("nan")
-        print(f"{label:<12} {compile_s:>14.2f} {m:>9.1f} {t:>15.1f} {m / t:>6.2f} {bt:>20.2f} {t / n:>20.2f} "
-              f"{bt / (t / n):>6.2f}")
-    print(f"ratios: fibrerun / listing (lower is faster), medians of {args.repeats}; batched = {args.lanes} fibres "
-          f"in blocks of {LANE_BLOCK} (fibrerun.simulation.lane_blocks), per element-step, on one core")
+        print(
+            f"{label:<12} {compile_s:>14.2f} {m:>9.1f} {t:>15.1f} {m / t:>6.2f} {bt:>20.2f} {t / n:>20.2f} "
+            f"{bt / (t / n):>6.2f}"
+        )
+    print(
+        f"ratios: fibrerun / listing (lower is faster), medians of {args.repeats}; batched = {args.lanes} fibres "
+        f"in blocks of {LANE_BLOCK} (fibrerun.simulation.lane_blocks), per element-step, on one core"
+    )
 
 
 if __name__ == "__main__":

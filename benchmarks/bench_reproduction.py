@@ -39,8 +39,16 @@ OBSERVED = ["t90", "t180", "t270", "t360", "TG"]
 
 
 def reproduce(results: Path, workers: int, scheme: str | None, dt: str) -> float:
-    cmd = [str(Path(sys.executable).parent / "fibrerun"), "campaign", *(str(ROOT / "campaigns" / f"{c}.yaml") for c in CAMPAIGNS),
-           "--results", str(results), "--workers", str(workers), "--no-progress"]
+    cmd = [
+        str(Path(sys.executable).parent / "fibrerun"),
+        "campaign",
+        *(str(ROOT / "campaigns" / f"{c}.yaml") for c in CAMPAIGNS),
+        "--results",
+        str(results),
+        "--workers",
+        str(workers),
+        "--no-progress",
+    ]
     if scheme:
         cmd += ["--scheme", scheme, "--dt", dt]
     tic = time.perf_counter()
@@ -84,21 +92,29 @@ def main() -> None:
             wall = reproduce(root / dt, args.workers, "li-bdf2", dt)
             runs.append(("li-bdf2", dt, wall, table(root / dt, ".li-bdf2")))
     thesis = runs[0][3]
-    print(f"# {os.uname().nodename}: {os.cpu_count()} cores, {args.workers} workers; "
-          f"{len(thesis)} jobs of {', '.join(CAMPAIGNS)}")
-    print(f"{'scheme':<9} {'dt':>7} {'wall s':>7} {'target s':>8} {'ratio':>6} {'CPU s in kernels':>16} "
-          f"{'batched':>7} {'median diff':>11} {'largest diff':>12} {'> 1.9e-4':>8}")
+    print(
+        f"# {os.uname().nodename}: {os.cpu_count()} cores, {args.workers} workers; "
+        f"{len(thesis)} jobs of {', '.join(CAMPAIGNS)}"
+    )
+    print(
+        f"{'scheme':<9} {'dt':>7} {'wall s':>7} {'target s':>8} {'ratio':>6} {'CPU s in kernels':>16} "
+        f"{'batched':>7} {'median diff':>11} {'largest diff':>12} {'> 1.9e-4':>8}"
+    )
     for scheme, dt, wall, df in runs:
-        line = (f"{scheme:<9} {dt or 'thesis':>7} {wall:>7.1f} {TARGETS[scheme]:>8.0f} {wall / TARGETS[scheme]:>6.2f} "
-                f"{df['wall_s'].sum():>16.1f} {int((df['lanes'] > 1).sum()):>7}")
+        line = (
+            f"{scheme:<9} {dt or 'thesis':>7} {wall:>7.1f} {TARGETS[scheme]:>8.0f} {wall / TARGETS[scheme]:>6.2f} "
+            f"{df['wall_s'].sum():>16.1f} {int((df['lanes'] > 1).sum()):>7}"
+        )
         if dt is not None:
             worst = differences(df, thesis)
             line += f" {worst.median():>11.1e} {worst.max():>12.1e} {int((worst > 1.9e-4).sum()):>8}"
         print(line)
-    print(f"li-bdf2 runs the {int(((runs[-1][3]['scheme'] == 'li-bdf2')).sum())} jobs its effects allow; the others "
-          "(angular correction) stay on the thesis scheme. diff: |relative difference| from "
-          "the thesis-scheme run over t90..t360 and TG, per job (median, largest, count above 1.9e-4, the printed "
-          "precision of TG = 266.6)")
+    print(
+        f"li-bdf2 runs the {int((runs[-1][3]['scheme'] == 'li-bdf2').sum())} jobs its effects allow; the others "
+        "(angular correction) stay on the thesis scheme. diff: |relative difference| from "
+        "the thesis-scheme run over t90..t360 and TG, per job (median, largest, count above 1.9e-4, the printed "
+        "precision of TG = 266.6)"
+    )
     for _, dt, _, df in runs[1:]:
         worst = differences(df, thesis)
         if not worst.empty and not math.isnan(worst.max()):

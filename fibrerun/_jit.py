@@ -54,7 +54,8 @@ KERNEL_SOURCE_HASH = _kernel_source_hash()
 
 if not os.environ.get("NUMBA_CACHE_DIR"):
     _cache_root = Path(os.environ.get("XDG_CACHE_HOME", Path.home() / ".cache"))
-    numba.config.CACHE_DIR = str(_cache_root / "fibrerun" / "numba" / KERNEL_SOURCE_HASH)
+    _cache_dir = _cache_root / "fibrerun" / "numba" / KERNEL_SOURCE_HASH
+    numba.config.CACHE_DIR = str(_cache_dir)  # type: ignore[attr-defined]  # numba.config's attributes are set at import
 
 
 def kernel(fn):
@@ -79,8 +80,7 @@ _COMPILING = threading.RLock()
 
 
 @contextlib.contextmanager
-def hot_loop_vectorisation(width: int = HOT_LOOP_VECTOR_WIDTH,
-                           max_full_unroll: int | None = None) -> Iterator[None]:
+def hot_loop_vectorisation(width: int = HOT_LOOP_VECTOR_WIDTH, max_full_unroll: int | None = None) -> Iterator[None]:
     """Compile the kernels first called inside this block with LLVM's loop vectoriser fixed
     at ``width`` doubles a vector, and its overlap checks kept at each loop.
 
@@ -124,6 +124,9 @@ def hot_loop_vectorisation(width: int = HOT_LOOP_VECTOR_WIDTH,
                     os.dup2(saved, 2)
                     os.close(saved)
                     captured.seek(0)
-                    passed_on = [line for line in captured.read().decode(errors="replace").splitlines(keepends=True)
-                                 if "loop not vectorized" not in line]
+                    passed_on = [
+                        line
+                        for line in captured.read().decode(errors="replace").splitlines(keepends=True)
+                        if "loop not vectorized" not in line
+                    ]
                     sys.stderr.write("".join(passed_on))

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import os
 import sys
 from pathlib import Path
@@ -22,6 +23,7 @@ from fibrerun.physics.effects import SCHEMES
 
 EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT, EXIT_INTERRUPTED = 0, 1, 2, 130
 
+
 def _progress_bar(resolved):
     """A bar towards t_end or the stop angle, whichever the run will reach first, with its
     ETA; None when stderr is not a terminal."""
@@ -29,15 +31,25 @@ def _progress_bar(resolved):
         return None, lambda t, phi: None
     from tqdm import tqdm
 
+    from fibrerun.physics import Jeffery, chain_axis_ratio
+
     t_end, angle = resolved.t_end, resolved.scene.stop.angle_deg
-    start = resolved.scene.start.tilt_deg
-    bar = tqdm(total=1000, file=sys.stderr, dynamic_ncols=True, leave=False, unit="\u2030",
-               bar_format="{l_bar}{bar}| t* {postfix} [{elapsed}<{remaining}]")
+    # phi turns as unevenly as Jeffery's orbit: measured in the rigid chain's time, it advances evenly
+    rigid_time = Jeffery(chain_axis_ratio(resolved.elements)).crossing_time
+    start = rigid_time(max(0.0, resolved.scene.start.tilt_deg))
+    stop = rigid_time(angle) if angle else math.inf
+    bar = tqdm(
+        total=1000,
+        file=sys.stderr,
+        dynamic_ncols=True,
+        leave=False,
+        bar_format="{desc}: {percentage:3.0f}%|{bar}| [{elapsed}<{remaining}]",
+    )
 
     def update(t: float, phi: float) -> None:
-        done = max(t / t_end, (phi - start) / (angle - start) if angle and angle > start else 0.0)
+        done = max(t / t_end, (rigid_time(max(0.0, phi)) - start) / (stop - start) if stop > start else 0.0)
         bar.update(max(0, min(1000, int(1000 * done)) - bar.n))
-        bar.set_postfix_str(f"{t:.4g}, phi {phi:.1f} deg", refresh=False)
+        bar.set_description_str(f"t* {t:.4g}, phi {phi:.1f} deg", refresh=False)
 
     return bar, update
 
@@ -84,10 +96,20 @@ def _job_table(jobs, df=None) -> str:
         g = job.resolved.describe()
         r = by_id.get(job.id, {})
         params = " ".join(f"{k}={v:g}" if isinstance(v, float) else f"{k}={v}" for k, v in job.params.items())
-        rows.append([job.id, job.trial, params, str(g["N"]), _fmt(g["k_el"]), _fmt(g["Re_p"]), _fmt(job.resolved.dt)]
-                    + ([f"{job.cost:.2e}", "done" if r.get("status") == "ok" else ""] if df is None or not r else
-                       [_fmt(r.get("t360")), _fmt(r.get("TG")), _fmt(r.get("deflection_at_180")), r.get("status", ""),
-                        _fmt(r.get("wall_s"), 3)]))
+        rows.append(
+            [job.id, job.trial, params, str(g["N"]), _fmt(g["k_el"]), _fmt(g["Re_p"]), _fmt(job.resolved.dt)]
+            + (
+                [f"{job.cost:.2e}", "done" if r.get("status") == "ok" else ""]
+                if df is None or not r
+                else [
+                    _fmt(r.get("t360")),
+                    _fmt(r.get("TG")),
+                    _fmt(r.get("deflection_at_180")),
+                    r.get("status", ""),
+                    _fmt(r.get("wall_s"), 3),
+                ]
+            )
+        )
     head = ["job", "trial", "sweep", "N", "k_el", "Re_p", "dt"]
     head += ["est. element-steps", ""] if df is None else ["t360", "TG", "defl. 180", "status", "wall s"]
     widths = [max(len(str(x)) for x in col) for col in zip(head, *rows)]
@@ -115,10 +137,13 @@ def _cmd_campaign(args) -> int:
         campaigns = [load_campaign(f) for f in args.file]
         if args.scheme:
             overridden = [c.with_integrator(args.scheme, _dt_value(args.dt)) for c in campaigns]
-            for (campaign, kept), original in zip(overridden, campaigns):
+            for (_, kept), original in zip(overridden, campaigns):
                 if kept:
-                    print(f"{original.name}: {', '.join(kept)} kept on their own integrator ({args.scheme} cannot "
-                          f"run their effects)", file=sys.stderr)
+                    print(
+                        f"{original.name}: {', '.join(kept)} kept on their own integrator ({args.scheme} cannot "
+                        f"run their effects)",
+                        file=sys.stderr,
+                    )
             campaigns = [c for c, _ in overridden]
     except SceneError as exc:
         print(f"error: {exc}", file=sys.stderr)
@@ -127,15 +152,23 @@ def _cmd_campaign(args) -> int:
     if args.dry_run:
         for campaign, store in zip(campaigns, stores):
             done = store.ok_ids()
-            print(f"{campaign.name}: {len(campaign.jobs)} jobs ({len([j for j in campaign.jobs if j.id in done])} done), "
-                  f"{sum(j.cost for j in campaign.jobs):.3e} element-steps estimated; results in {store.root}")
+            print(
+                f"{campaign.name}: {len(campaign.jobs)} jobs ({len([j for j in campaign.jobs if j.id in done])} done), "
+                f"{sum(j.cost for j in campaign.jobs):.3e} element-steps estimated; results in {store.root}"
+            )
             print(_job_table(campaign.jobs))
         return EXIT_OK
     tic = time.perf_counter()
     try:
-        reports = run_campaigns(list(zip(campaigns, stores)), workers=args.workers, scheduler=args.scheduler,
-                                force=args.force, progress=not args.no_progress and sys.stderr.isatty(),
-                                batch_cost=args.batch_cost, max_lanes=args.max_lanes)
+        reports = run_campaigns(
+            list(zip(campaigns, stores)),
+            workers=args.workers,
+            scheduler=args.scheduler,
+            force=args.force,
+            progress=not args.no_progress and sys.stderr.isatty(),
+            batch_cost=args.batch_cost,
+            max_lanes=args.max_lanes,
+        )
     except StoreBusy as exc:
         print(f"error: {exc}", file=sys.stderr)
         return EXIT_BAD_INPUT
@@ -181,7 +214,9 @@ def _cmd_warm(args) -> int:
     from fibrerun.simulation import compile_kernel, kernel_key
     from fibrerun.simulation.schemes import scheme_of
 
-    paths = args.files or sorted(str(p) for p in [*Path("campaigns").glob("*.yaml"), *Path("campaigns/scenes").glob("*.yaml")])
+    paths = args.files or sorted(
+        str(p) for p in [*Path("campaigns").glob("*.yaml"), *Path("campaigns/scenes").glob("*.yaml")]
+    )
     try:
         pairs = _warm_sources(paths)
     except SceneError as exc:
@@ -224,8 +259,14 @@ def _cmd_report(args) -> int:
 
     tic = time.perf_counter()
     try:
-        files, _ = build(Path(args.campaigns), Path(args.results), Path(args.out), run=not args.no_run,
-                         workers=args.workers, progress=not args.no_progress and sys.stderr.isatty())
+        files, _ = build(
+            Path(args.campaigns),
+            Path(args.results),
+            Path(args.out),
+            run=not args.no_run,
+            workers=args.workers,
+            progress=not args.no_progress and sys.stderr.isatty(),
+        )
     except SceneError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return EXIT_BAD_INPUT
@@ -240,7 +281,9 @@ def _cmd_report(args) -> int:
 
 
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(prog="fibrerun", description="Flexible fibres tumbling in shear flow (Wherrett 1996).")
+    parser = argparse.ArgumentParser(
+        prog="fibrerun", description="Flexible fibres tumbling in shear flow (Wherrett 1996)."
+    )
     parser.add_argument("--version", action="version", version=f"fibrerun {__import__('fibrerun').__version__}")
     sub = parser.add_subparsers(dest="command", required=True)
     run = sub.add_parser("run", help="run one scene and print its summary")
@@ -253,25 +296,44 @@ def build_parser() -> argparse.ArgumentParser:
     camp.add_argument("--dry-run", action="store_true", help="list the jobs and their estimated cost; run nothing")
     camp.add_argument("--workers", type=int, default=None, help="LocalCluster worker processes (default: one per core)")
     camp.add_argument("--scheduler", metavar="ADDRESS", help="run on an existing dask cluster instead")
-    camp.add_argument("--out", metavar="DIR", help="results folder of a single campaign (default: RESULTS/<campaign name>)")
+    camp.add_argument(
+        "--out", metavar="DIR", help="results folder of a single campaign (default: RESULTS/<campaign name>)"
+    )
     camp.add_argument("--results", default="results", metavar="ROOT", help="results root, one folder per campaign")
-    camp.add_argument("--scheme", choices=SCHEMES,
-                      help="run every job with this integrator (where its effects allow); results in <name>.<scheme>")
+    camp.add_argument(
+        "--scheme",
+        choices=SCHEMES,
+        help="run every job with this integrator (where its effects allow); results in <name>.<scheme>",
+    )
     camp.add_argument("--dt", metavar="DT", help="with --scheme: the time step (a number or auto)")
     camp.add_argument("--force", action="store_true", help="rerun jobs that already have an ok row")
     camp.add_argument("--no-progress", action="store_true", help="no progress bar")
-    camp.add_argument("--batch-cost", type=float, default=2.0e7, metavar="ELEMENT_STEPS",
-                      help="group jobs cheaper than this into one task (default 2e7)")
-    camp.add_argument("--max-lanes", type=int, default=None, metavar="B",
-                      help="most fibres advanced together by one kernel call (default 16; 1: none)")
+    camp.add_argument(
+        "--batch-cost",
+        type=float,
+        default=2.0e7,
+        metavar="ELEMENT_STEPS",
+        help="group jobs cheaper than this into one task (default 2e7)",
+    )
+    camp.add_argument(
+        "--max-lanes",
+        type=int,
+        default=None,
+        metavar="B",
+        help="most fibres advanced together by one kernel call (default 16; 1: none)",
+    )
     camp.set_defaults(handler=_cmd_campaign)
     warm = sub.add_parser("warm", help="compile the kernels that scene and campaign files need (make setup runs it)")
-    warm.add_argument("files", nargs="*", help="scene or campaign files (default: campaigns/*.yaml, campaigns/scenes/*.yaml)")
+    warm.add_argument(
+        "files", nargs="*", help="scene or campaign files (default: campaigns/*.yaml, campaigns/scenes/*.yaml)"
+    )
     warm.set_defaults(handler=_cmd_warm)
     status = sub.add_parser("status", help="summarise a campaign's results folder")
     status.add_argument("dir", help="results folder")
     status.set_defaults(handler=_cmd_status)
-    report = sub.add_parser("report", help="run the thesis campaigns (what is missing) and build reports/thesis.md, .html")
+    report = sub.add_parser(
+        "report", help="run the thesis campaigns (what is missing) and build reports/thesis.md, .html"
+    )
     report.add_argument("--campaigns", default="campaigns", help="folder of the thesis campaign files")
     report.add_argument("--results", default="results", help="results root (one folder per campaign)")
     report.add_argument("--out", default="reports", help="where thesis.md, thesis.html and figures/ go")

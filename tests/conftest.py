@@ -12,8 +12,14 @@ SCENES = ROOT / "campaigns" / "scenes"
 SHARED = ROOT.parent / "shared"
 
 TRIAL_1B = {
-    "fibre": {"elements": 10, "outer_radius": 1.0e-4, "wall_ratio": 0.0, "wall_density": 1000.0,
-              "youngs_modulus": 100.0, "inertia": "sphere"},
+    "fibre": {
+        "elements": 10,
+        "outer_radius": 1.0e-4,
+        "wall_ratio": 0.0,
+        "wall_density": 1000.0,
+        "youngs_modulus": 100.0,
+        "inertia": "sphere",
+    },
     "fluid": {"viscosity": 1.0e-3, "density": 1000.0, "shear_rate": 10.0},
     "start": "centred",
     "effects": ["drag", "inertia", "stretching", "bending", "no_slip"],

@@ -17,7 +17,6 @@
 from __future__ import annotations
 
 import contextlib
-
 import datetime as dt
 import logging
 import sys
@@ -36,7 +35,7 @@ DEFAULT_BATCH_COST = 2.0e7
 
 
 def _now() -> dt.datetime:
-    return dt.datetime.now(dt.timezone.utc)
+    return dt.datetime.now(dt.UTC)
 
 
 def _job_row(job_id: str, trial: str, run, started: dt.datetime | None = None) -> dict[str, Any]:
@@ -175,8 +174,9 @@ def kernel_representatives(groups: list[list[Job]], max_lanes: int | None = None
         sharing = Counter(batch_key(job.resolved) for job in group)
         for job in group:
             key_of_batch = batch_key(job.resolved)
-            batched = key_of_batch is not None and any(batched_block(size, width)
-                                                       for size in lane_blocks(sharing[key_of_batch], width))
+            batched = key_of_batch is not None and any(
+                batched_block(size, width) for size in lane_blocks(sharing[key_of_batch], width)
+            )
             seen.setdefault(kernel_key(job.resolved, batched), (job.resolved.scene.model_dump(mode="json"), batched))
     return list(seen.values())
 
@@ -195,8 +195,9 @@ def _open_client(workers: int | None, scheduler: str | None):
 
     if scheduler:
         return Client(scheduler, timeout="30s"), None
-    cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=":0",
-                           silence_logs=logging.ERROR)
+    cluster = LocalCluster(
+        n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=":0", silence_logs=logging.ERROR
+    )
     return Client(cluster), cluster
 
 
@@ -228,11 +229,21 @@ def run_campaigns(
     with contextlib.ExitStack() as locks:
         for root in dict.fromkeys(store.root.resolve() for _, store in campaigns):
             locks.enter_context(ResultStore(root).lock())
-        return _run_locked(campaigns, workers=workers, scheduler=scheduler, force=force, progress=progress,
-                           batch_cost=batch_cost, max_lanes=max_lanes, say=say)
+        return _run_locked(
+            campaigns,
+            workers=workers,
+            scheduler=scheduler,
+            force=force,
+            progress=progress,
+            batch_cost=batch_cost,
+            max_lanes=max_lanes,
+            say=say,
+        )
 
 
-def _run_locked(campaigns, *, workers, scheduler, force, progress, batch_cost, max_lanes, say) -> dict[str, CampaignRun]:
+def _run_locked(
+    campaigns, *, workers, scheduler, force, progress, batch_cost, max_lanes, say
+) -> dict[str, CampaignRun]:
     from dask.distributed import as_completed
 
     reports: dict[str, CampaignRun] = {}
@@ -253,8 +264,15 @@ def _run_locked(campaigns, *, workers, scheduler, force, progress, batch_cost, m
     warm_kernels(representatives)  # compile here, once: workers only load the cache
 
     names = ", ".join(c.name for c, _ in campaigns)
-    bar = tqdm(total=len(todo), unit="job", disable=not progress, file=sys.stderr, dynamic_ncols=True,
-               desc=names if len(names) < 40 else f"{len(campaigns)} campaigns", smoothing=0.1)
+    bar = tqdm(
+        total=len(todo),
+        unit="job",
+        disable=not progress,
+        file=sys.stderr,
+        dynamic_ncols=True,
+        desc=names if len(names) < 40 else f"{len(campaigns)} campaigns",
+        smoothing=0.1,
+    )
     failures = 0
     try:
         if cluster is not None:  # local workers share the client's cache: they only load, all at once
@@ -271,17 +289,28 @@ def _run_locked(campaigns, *, workers, scheduler, force, progress, batch_cost, m
         for future in pending:
             for result in future.result():
                 for campaign, store, job in owners[result["row"]["job_id"]]:
-                    row = {**result["row"], "campaign": campaign.name, "params": _params_text(job.params),
-                           "trial": job.trial, **scene_row(job.resolved.scene)}
-                    metadata = {"campaign": campaign.name, "campaign_hash": campaign.hash,
-                                "campaign_source": campaign.source, "campaign_text": campaign.text}
+                    row = {
+                        **result["row"],
+                        "campaign": campaign.name,
+                        "params": _params_text(job.params),
+                        "trial": job.trial,
+                        **scene_row(job.resolved.scene),
+                    }
+                    metadata = {
+                        "campaign": campaign.name,
+                        "campaign_hash": campaign.hash,
+                        "campaign_source": campaign.source,
+                        "campaign_text": campaign.text,
+                    }
                     store.write(row, metadata, result["trajectory"])
                     reports[campaign.name].statuses[job.id] = row["status"]
                     if row["status"] != "ok":
                         failures += 1
                         where = f"{campaign.name} " if len(campaigns) > 1 else ""
-                        say(f"{row['status']}: {where}{job.trial}{' ' + row['params'] if row['params'] else ''} "
-                            f"({job.id}): {row['error']}")
+                        say(
+                            f"{row['status']}: {where}{job.trial}{' ' + row['params'] if row['params'] else ''} "
+                            f"({job.id}): {row['error']}"
+                        )
                 bar.update(1)
                 bar.set_postfix(failed=failures)
             nxt = next(queue, None)

@@ -50,8 +50,9 @@ class Job:
     @property
     def label(self) -> str:
         """The trial, with its swept values where the campaign sweeps (``3d start.tilt_deg=30``)."""
-        return " ".join([self.trial, *(f"{k}={v:g}" if isinstance(v, float) else f"{k}={v}"
-                                       for k, v in self.params.items())])
+        return " ".join(
+            [self.trial, *(f"{k}={v:g}" if isinstance(v, float) else f"{k}={v}" for k, v in self.params.items())]
+        )
 
     @property
     def cost(self) -> float:
@@ -102,7 +103,11 @@ def _sweep_values(located: Located, key: str, spec: Any) -> list:
         values = spec
     elif isinstance(spec, dict) and len(spec) == 1 and next(iter(spec)) in ("range", "linspace", "logspace"):
         kind, args = next(iter(spec.items()))
-        if not (isinstance(args, list) and len(args) == 3 and all(isinstance(a, (int, float)) and not isinstance(a, bool) for a in args)):
+        if not (
+            isinstance(args, list)
+            and len(args) == 3
+            and all(isinstance(a, (int, float)) and not isinstance(a, bool) for a in args)
+        ):
             raise located.error(path + (kind,), f"{kind} takes three numbers, got {args!r}")
         a, b, c = (float(v) for v in args)
         if kind == "range":
@@ -118,8 +123,9 @@ def _sweep_values(located: Located, key: str, spec: Any) -> list:
             values = list(np.geomspace(a, b, int(c)) if kind == "logspace" else np.linspace(a, b, int(c)))
             values = [float(v) for v in values]
     else:
-        raise located.error(path, "expected a list of values or {range|linspace|logspace: [a, b, c]}, "
-                                  f"got {type(spec).__name__}")
+        raise located.error(
+            path, f"expected a list of values or {{range|linspace|logspace: [a, b, c]}}, got {type(spec).__name__}"
+        )
     if not values:
         raise located.error(path, "the sweep is empty")
     if any(isinstance(v, (dict, list)) for v in values):
@@ -133,7 +139,9 @@ def _set_dotted(located: Located, scene: dict, key: str, value: Any) -> None:
     for i, part in enumerate(parts[:-1]):
         child = node.setdefault(part, {})
         if not isinstance(child, dict):
-            raise located.error(("sweep", key), f"cannot set {key}: {'.'.join(parts[: i + 1])} is {child!r}, not a mapping")
+            raise located.error(
+                ("sweep", key), f"cannot set {key}: {'.'.join(parts[: i + 1])} is {child!r}, not a mapping"
+            )
         node = child
     node[parts[-1]] = value
 
@@ -184,7 +192,9 @@ def expand(located: Located) -> Campaign:
         trial_names = list(trials)
         for trial, override in trials.items():
             if not isinstance(override, dict):
-                raise located.error(("trials", trial), f"expected a mapping of overrides, got {type(override).__name__}")
+                raise located.error(
+                    ("trials", trial), f"expected a mapping of overrides, got {type(override).__name__}"
+                )
     sweep = data.get("sweep") or {}
     if "sweep" in data and (not isinstance(data["sweep"], dict) or not data["sweep"]):
         raise located.error(("sweep",), "expected a non-empty mapping of dotted keys to values")

@@ -71,17 +71,30 @@ SCENE_COLUMNS = _scene_columns()
 _TEXT_COLUMNS = {key for key, kind in SCENE_COLUMNS if kind == pa.string()}
 
 SCENE_UNITS = {
-    "fibre.outer_radius": "m", "fibre.wall_density": "kg/m^3", "fibre.youngs_modulus": "Pa",
-    "fibre.bending_stiffness": "N m^2", "fibre.diameter": "m", "fibre.wall_thickness": "m", "fibre.coarseness": "kg/m",
-    "fluid.viscosity": "Pa s", "fluid.density": "kg/m^3", "fluid.shear_rate": "1/s",
-    "start.tilt_deg": "deg", "integrator.dt": "t* (or auto)", "stop.angle_deg": "deg", "stop.t_end": "t*",
+    "fibre.outer_radius": "m",
+    "fibre.wall_density": "kg/m^3",
+    "fibre.youngs_modulus": "Pa",
+    "fibre.bending_stiffness": "N m^2",
+    "fibre.diameter": "m",
+    "fibre.wall_thickness": "m",
+    "fibre.coarseness": "kg/m",
+    "fluid.viscosity": "Pa s",
+    "fluid.density": "kg/m^3",
+    "fluid.shear_rate": "1/s",
+    "start.tilt_deg": "deg",
+    "integrator.dt": "t* (or auto)",
+    "stop.angle_deg": "deg",
+    "stop.t_end": "t*",
     "record.every": "t*",
 }
 
 JOB: tuple[Field, ...] = (
-    Field("campaign", pa.string()), Field("trial", pa.string()), Field("job_id", pa.string(), None, "the scene hash"),
+    Field("campaign", pa.string()),
+    Field("trial", pa.string()),
+    Field("job_id", pa.string(), None, "the scene hash"),
     Field("status", pa.string(), None, "ok, diverged, or failed (the job raised: see error)"),
-    Field("error", pa.string()), Field("params", pa.string(), None, "the swept values, key=value"),
+    Field("error", pa.string()),
+    Field("params", pa.string(), None, "the swept values, key=value"),
 )
 _TS = pa.timestamp("us", tz="UTC")
 TIMES: tuple[Field, ...] = (Field("started_at", _TS, "UTC"), Field("finished_at", _TS, "UTC"))
@@ -98,8 +111,21 @@ def _row_fields() -> tuple[Field, ...]:
 
 FIELDS = _row_fields()
 SCHEMA = pa.schema([f.arrow() for f in FIELDS])
-OBSERVABLES = ("t90", "t180", "t270", "t360", "TG", "deflection_at_180", "max_deflection", "max_relative_speed",
-               "max_tip_edge_slip_x", "max_profile_pct", "strain_min", "strain_max", "centroid_lag")
+OBSERVABLES = (
+    "t90",
+    "t180",
+    "t270",
+    "t360",
+    "TG",
+    "deflection_at_180",
+    "max_deflection",
+    "max_relative_speed",
+    "max_tip_edge_slip_x",
+    "max_profile_pct",
+    "strain_min",
+    "strain_max",
+    "centroid_lag",
+)
 
 
 def scene_row(scene: Scene) -> dict[str, Any]:
@@ -146,8 +172,10 @@ class ResultStore:
             write_parquet_atomic(self.trajectories_dir / f"{row['job_id']}.parquet", trajectory)
         unknown = set(row) - set(SCHEMA.names)
         if unknown:
-            raise UnknownKeys(f"the result row of job {row.get('job_id')} has keys the store does not know: "
-                              f"{sorted(unknown)} (add them to fibrerun.simulation.summary.SUMMARY)")
+            raise UnknownKeys(
+                f"the result row of job {row.get('job_id')} has keys the store does not know: "
+                f"{sorted(unknown)} (add them to fibrerun.simulation.summary.SUMMARY)"
+            )
         full = {name: row.get(name) for name in SCHEMA.names}
         table = pa.Table.from_pylist([full], schema=SCHEMA).replace_schema_metadata(metadata)
         write_parquet_atomic(self.results_dir / f"{row['job_id']}.parquet", table)
@@ -166,8 +194,11 @@ class ResultStore:
         if not self.results_dir.is_dir():
             return SCHEMA.empty_table().to_pandas()
         try:  # the usual case, in one read
-            return ds.dataset(self.results_dir, schema=SCHEMA, format="parquet",
-                              ignore_prefixes=[".", "_"]).to_table().to_pandas()
+            return (
+                ds.dataset(self.results_dir, schema=SCHEMA, format="parquet", ignore_prefixes=[".", "_"])
+                .to_table()
+                .to_pandas()
+            )
         except (pa.ArrowException, OSError):
             pass
         tables = [SCHEMA.empty_table()]
@@ -176,30 +207,42 @@ class ResultStore:
                 continue
             try:
                 table = pq.read_table(path)
-                tables.append(pa.table({name: table[name].cast(SCHEMA.field(name).type) if name in table.column_names
-                                        else pa.nulls(table.num_rows, SCHEMA.field(name).type) for name in SCHEMA.names},
-                                       schema=SCHEMA))
+                tables.append(
+                    pa.table(
+                        {
+                            name: table[name].cast(SCHEMA.field(name).type)
+                            if name in table.column_names
+                            else pa.nulls(table.num_rows, SCHEMA.field(name).type)
+                            for name in SCHEMA.names
+                        },
+                        schema=SCHEMA,
+                    )
+                )
             except (pa.ArrowException, OSError, KeyError) as exc:
                 self.quarantine(path, f"{type(exc).__name__}: {exc}")
         return pa.concat_tables(tables).to_pandas()
 
     def quarantine(self, path: Path, why: str) -> Path:
         """Move an unreadable result file aside (``quarantine/<name>.<UTC time>``) with its reason."""
-        stamp = datetime.datetime.now(datetime.timezone.utc).strftime("%Y%m%dT%H%M%S.%fZ")
+        stamp = datetime.datetime.now(datetime.UTC).strftime("%Y%m%dT%H%M%S.%fZ")
         target = self.quarantine_dir / f"{path.name}.{stamp}"
         target.parent.mkdir(parents=True, exist_ok=True)
         os.replace(path, target)
         write_text_atomic(target.with_name(target.name + ".why"), f"{path}\n{why}\n")
-        warnings.warn(f"{path}: unreadable ({why}); moved to {target}, its job will run again", QuarantineWarning,
-                      stacklevel=2)
+        warnings.warn(
+            f"{path}: unreadable ({why}); moved to {target}, its job will run again", QuarantineWarning, stacklevel=2
+        )
         return target
 
     def quarantined(self) -> list[tuple[Path, str]]:
         """The quarantined files, each with the reason it was moved."""
         if not self.quarantine_dir.is_dir():
             return []
-        return [(p, p.with_name(p.name + ".why").read_text(encoding="utf-8").splitlines()[-1])
-                for p in sorted(self.quarantine_dir.glob("*.parquet.*")) if not p.name.endswith(".why")]
+        return [
+            (p, p.with_name(p.name + ".why").read_text(encoding="utf-8").splitlines()[-1])
+            for p in sorted(self.quarantine_dir.glob("*.parquet.*"))
+            if not p.name.endswith(".why")
+        ]
 
     def ok_ids(self) -> set[str]:
         df = self.read()
@@ -228,16 +271,21 @@ class StoreLock:
 
     def __enter__(self) -> StoreLock:
         self.path.parent.mkdir(parents=True, exist_ok=True)
-        me = {"host": socket.gethostname(), "pid": os.getpid(),
-              "since": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds")}
+        me = {
+            "host": socket.gethostname(),
+            "pid": os.getpid(),
+            "since": datetime.datetime.now(datetime.UTC).isoformat(timespec="seconds"),
+        }
         for _ in range(2):
             try:
                 fd = os.open(self.path, os.O_CREAT | os.O_EXCL | os.O_WRONLY)
             except FileExistsError:
                 holder = self._holder()
                 if holder is not None and not self._stale(holder):
-                    raise StoreBusy(f"{self.path.parent} is in use by pid {holder['pid']} on {holder['host']} "
-                                    f"since {holder['since']} (delete {self.path} if that run is gone)") from None
+                    raise StoreBusy(
+                        f"{self.path.parent} is in use by pid {holder['pid']} on {holder['host']} "
+                        f"since {holder['since']} (delete {self.path} if that run is gone)"
+                    ) from None
                 self.path.unlink(missing_ok=True)  # stale, or half-written by a run killed as it started
                 continue
             with os.fdopen(fd, "w") as fh:
@@ -275,10 +323,12 @@ def status_report(root: Path) -> str:
         df = store.read()
     counts = Counter(df["status"])
     lines = [f"{root}: {len(df)} jobs: " + (", ".join(f"{n} {s}" for s, n in sorted(counts.items())) or "none")]
-    for row in df[df["status"] != "ok"].itertuples():
-        lines.append(f"  {row.status:<8} {row.trial} {row.params or ''} ({row.job_id}): {row.error}")
+    for row in df[df["status"] != "ok"].to_dict("records"):
+        lines.append(f"  {row['status']:<8} {row['trial']} {row['params'] or ''} ({row['job_id']}): {row['error']}")
     for path, why in store.quarantined():
         lines.append(f"  quarantined {path}: {why}")
-    lines.append(f"  compute: {df['wall_s'].sum():.1f} s of simulation, {int(df['element_steps'].fillna(0).sum()):.3e} element-steps, "
-                 f"{df['compile_s'].sum():.1f} s compiling or loading kernels")
+    lines.append(
+        f"  compute: {df['wall_s'].sum():.1f} s of simulation, {int(df['element_steps'].fillna(0).sum()):.3e} element-steps, "
+        f"{df['compile_s'].sum():.1f} s compiling or loading kernels"
+    )
     return "\n".join(lines)

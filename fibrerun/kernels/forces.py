@@ -70,9 +70,11 @@ def explicit_velocity(i, y, u, v, w, u0, v0, w0, fxl, fxr, fyl, fyr, tbl, tbr, d
 
 
 @inlined_kernel
-def explicit_velocity_update(y, u, v, w, u0, v0, w0, fxl, fxr, fyl, fyr, tbl, tbr, drag_t, drag_r, dt_ctr, dt_crot,
-                             drag):
+def explicit_velocity_update(
+    y, u, v, w, u0, v0, w0, fxl, fxr, fyl, fyr, tbl, tbr, drag_t, drag_r, dt_ctr, dt_crot, drag
+):
     """``explicit_velocity`` of every element."""
     for i in range(y.size):
-        explicit_velocity(i, y, u, v, w, u0, v0, w0, fxl, fxr, fyl, fyr, tbl, tbr, drag_t, drag_r, dt_ctr, dt_crot,
-                          drag)
+        explicit_velocity(
+            i, y, u, v, w, u0, v0, w0, fxl, fxr, fyl, fyr, tbl, tbr, drag_t, drag_r, dt_ctr, dt_crot, drag
+        )

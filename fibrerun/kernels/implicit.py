@@ -91,13 +91,30 @@ def make_implicit_advance(bdf2: bool, effects, adaptive: bool = False):
     WIDTH = 3 * KL + 1
 
     @kernel
-    def advance(state, history, ks, kb, alpha, npi, work, system, c, orient, counters, crossing_t, crossing_defl,
-                extremes, failure, n_steps, t_stop):
+    def advance(
+        state,
+        history,
+        ks,
+        kb,
+        alpha,
+        npi,
+        work,
+        system,
+        c,
+        orient,
+        counters,
+        crossing_t,
+        crossing_defl,
+        extremes,
+        failure,
+        n_steps,
+        t_stop,
+    ):
         x, y, theta, u, v, w = state[0], state[1], state[2], state[3], state[4], state[5]
         n = x.size
         nu = S * n - (S - 3)
-        ab = system[:nu * WIDTH].reshape((nu, WIDTH))
-        rhs = system[nu * WIDTH:nu * (WIDTH + 1)]
+        ab = system[: nu * WIDTH].reshape((nu, WIDTH))
+        rhs = system[nu * WIDTH : nu * (WIDTH + 1)]
         nx, ny, length = work[LI_NX], work[LI_NY], work[LI_LENGTH]
         xs, ys, ths = work[LI_XS], work[LI_YS], work[LI_THS]
         px, py = work[LI_PX], work[LI_PY]
@@ -222,8 +239,23 @@ def make_implicit_advance(bdf2: bool, effects, adaptive: bool = False):
             for _ in range(n_steps):
                 if not one_step(c.dt, bdf2 and counters[HISTORY_STEPS] > 0):
                     return fail_singular((counters[STEPS] + 1) * c.dt)
-                code = after_step(x, y, theta, u, v, w, (counters[STEPS] + 1) * c.dt, c.dt, c, orient, counters,
-                                  crossing_t, crossing_defl, extremes, failure)
+                code = after_step(
+                    x,
+                    y,
+                    theta,
+                    u,
+                    v,
+                    w,
+                    (counters[STEPS] + 1) * c.dt,
+                    c.dt,
+                    c,
+                    orient,
+                    counters,
+                    crossing_t,
+                    crossing_defl,
+                    extremes,
+                    failure,
+                )
                 if code != RUNNING:
                     return code
             return RUNNING
@@ -258,8 +290,9 @@ def make_implicit_advance(bdf2: bool, effects, adaptive: bool = False):
                         state[r, i] = 2.0 * state[r, i] - coarse[r, i]
                 t += h
                 orient[ORIENT_T] = t
-                code = after_step(x, y, theta, u, v, w, t, h, c, orient, counters, crossing_t, crossing_defl,
-                                  extremes, failure)
+                code = after_step(
+                    x, y, theta, u, v, w, t, h, c, orient, counters, crossing_t, crossing_defl, extremes, failure
+                )
                 h *= min(4.0, 0.9 / np.sqrt(max(err, 1e-16)))
                 orient[ORIENT_H] = h
                 if code != RUNNING:

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import math
 
-from fibrerun._jit import inlined_kernel, kernel
+from fibrerun._jit import inlined_kernel
 
 
 @inlined_kernel

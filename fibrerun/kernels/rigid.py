@@ -31,7 +31,9 @@ def body_rates(b, out, s_sum, n, c_tr, c_rot, drag_t, drag_r, inertia):
         out[XC], out[YC], out[PHI] = b[UC], b[VC], b[RATE]
         out[UC] = -drag_t * (b[UC] - b[YC]) / c_tr
         out[VC] = -drag_t * b[VC] / c_tr
-        out[RATE] = (-drag_t * s_sum * (b[RATE] - cos_phi * cos_phi) - drag_r * n * (b[RATE] - 0.5)) / (c_tr * s_sum + n * c_rot)
+        out[RATE] = (-drag_t * s_sum * (b[RATE] - cos_phi * cos_phi) - drag_r * n * (b[RATE] - 0.5)) / (
+            c_tr * s_sum + n * c_rot
+        )
     else:
         rate = (drag_t * s_sum * cos_phi * cos_phi + 0.5 * drag_r * n) / (drag_t * s_sum + drag_r * n)
         out[XC], out[YC], out[PHI] = b[YC], 0.0, rate
@@ -61,8 +63,25 @@ def make_rigid_advance(inertia: bool):
     state lives in ``history[0, :6]`` (the rate ``phi'`` of the overdamped body is recomputed)."""
 
     @kernel
-    def advance(state, history, ks, kb, alpha, npi, work, system, c, orient, counters, crossing_t, crossing_defl,
-                extremes, failure, n_steps, t_stop):
+    def advance(
+        state,
+        history,
+        ks,
+        kb,
+        alpha,
+        npi,
+        work,
+        system,
+        c,
+        orient,
+        counters,
+        crossing_t,
+        crossing_defl,
+        extremes,
+        failure,
+        n_steps,
+        t_stop,
+    ):
         x, y, theta, u, v, w = state[0], state[1], state[2], state[3], state[4], state[5]
         n = x.size
         s_sum = n * (n * n - 1.0) / 3.0
@@ -87,8 +106,23 @@ def make_rigid_advance(inertia: bool):
                 body_rates(b, k1, s_sum, n, c.c_tr, c.c_rot, c.drag_t, c.drag_r, inertia)
                 b[RATE] = k1[PHI]
             place_elements(b, x, y, theta, u, v, w, phi0, inertia)
-            code = after_step(x, y, theta, u, v, w, (counters[STEPS] + 1) * h, h, c, orient, counters, crossing_t,
-                              crossing_defl, extremes, failure)
+            code = after_step(
+                x,
+                y,
+                theta,
+                u,
+                v,
+                w,
+                (counters[STEPS] + 1) * h,
+                h,
+                c,
+                orient,
+                counters,
+                crossing_t,
+                crossing_defl,
+                extremes,
+                failure,
+            )
             if code != RUNNING:
                 return code
         return RUNNING

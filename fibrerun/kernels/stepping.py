@@ -59,7 +59,8 @@ def after_step(x, y, theta, u, v, w, t, h, c, orient, counters, crossing_t, cros
     if counters[1] >= c.stop_quarters and unwrapped_orientation(ex, ey, counters[1]) >= c.stop_angle:
         return STOPPED
     if counters[0] % c.monitor_every == 0:
-        if check_and_record(x, y, theta, u, v, w, t, counters[0], c.max_abs_strain, c.t_settled, counters[1] >= 1,
-                            extremes, failure):
+        if check_and_record(
+            x, y, theta, u, v, w, t, counters[0], c.max_abs_strain, c.t_settled, counters[1] >= 1, extremes, failure
+        ):
             return DIVERGED
     return RUNNING

@@ -50,6 +50,7 @@ from fibrerun.kernels.layout import (
     BACK_Y,
     BOND_ROW,
     COEF_ROW,
+    DIAG,
     DT_CROT,
     DT_CTR,
     FT,
@@ -67,22 +68,21 @@ from fibrerun.kernels.layout import (
     NPI,
     NX,
     NY,
-    SUB,
-    DIAG,
     STATE_ROW,
     STOP_ANGLE,
     STOP_QUARTERS,
+    SUB,
     T_SETTLED,
     TB,
     TG,
     THETA,
-    U,
     U0,
-    V,
     V0,
-    W,
     W0,
     WORK_ROW,
+    U,
+    V,
+    W,
     X,
     Y,
 )
@@ -91,10 +91,11 @@ from fibrerun.kernels.orientation import boundary_direction, track_quarters, unw
 from fibrerun.kernels.stepping import DIVERGED, RUNNING, STOPPED
 from fibrerun.kernels.tridiagonal import solve_exact, solve_listing
 
+
 @inlined_kernel
 def _arena_row(arena, row, width, n):
     """The first ``n`` entries of arena row ``row`` (rows of ``width``), as a view."""
-    return arena[row * width:row * width + n]
+    return arena[row * width : row * width + n]
 
 
 @functools.cache
@@ -124,8 +125,7 @@ def make_thesis_advance(effects, listing_solver: bool, elements: int = 0):
     block_width = (elements + 1) * LANE_BLOCK
 
     @kernel
-    def advance(arena, c, lane, ends, compass, counters, crossing_t, crossing_defl, extremes, failure, status,
-                n_steps):
+    def advance(arena, c, lane, ends, compass, counters, crossing_t, crossing_defl, extremes, failure, status, n_steps):
         width = block_width if block else arena.shape[0] // N_ROWS  # (N + 1) B
         if block and (arena.shape[0] != N_ROWS * block_width or status.size != lanes):
             # also tells LLVM the arena's length, from which it derives every row's offset
@@ -186,14 +186,34 @@ def make_thesis_advance(effects, listing_solver: bool, elements: int = 0):
                 for i in range(size):
                     if i < m:
                         bond_force(i, xl, xr, yl, yr, tl, tr, ksb, kbb, nxb, nyb, fxb, fyb, tbb, stretching, bending)
-                    explicit_velocity(i, y, u, v, w, u0, v0, w0, fxl, fxr, fyl, fyr, tbl, tbr, c.drag_t, c.drag_r,
-                                      dt_ctr, dt_crot, drag)
+                    explicit_velocity(
+                        i,
+                        y,
+                        u,
+                        v,
+                        w,
+                        u0,
+                        v0,
+                        w0,
+                        fxl,
+                        fxr,
+                        fyl,
+                        fyr,
+                        tbl,
+                        tbr,
+                        c.drag_t,
+                        c.drag_r,
+                        dt_ctr,
+                        dt_crot,
+                        drag,
+                    )
                     if no_slip and i >= lanes:
                         noslip_row(i - lanes, ul, ur, vl, vr, wl, wr, nxp, nxb, nyp, nyb, icb, irb, sub, diag, rhs)
             else:
                 bond_forces(xl, xr, yl, yr, tl, tr, ksb, kbb, nxb, nyb, fxb, fyb, tbb, stretching, bending)
-                explicit_velocity_update(y, u, v, w, u0, v0, w0, fxl, fxr, fyl, fyr, tbl, tbr, c.drag_t, c.drag_r,
-                                         dt_ctr, dt_crot, drag)
+                explicit_velocity_update(
+                    y, u, v, w, u0, v0, w0, fxl, fxr, fyl, fyr, tbl, tbr, c.drag_t, c.drag_r, dt_ctr, dt_crot, drag
+                )
                 if no_slip:
                     noslip_system(ul, ur, vl, vr, wl, wr, nxp, nxb, nyp, nyb, icb, irb, sub, diag, rhs)
             if no_slip:
@@ -207,8 +227,9 @@ def make_thesis_advance(effects, listing_solver: bool, elements: int = 0):
             # trapezoidal positions
             for i in range(size):
                 if no_slip:
-                    du, dv, dw = tangential_impulse(nxl[i], nxr[i], nyl[i], nyr[i], ftl[i], ftr[i], inv_ctr[i],
-                                                    inv_crot[i])
+                    du, dv, dw = tangential_impulse(
+                        nxl[i], nxr[i], nyl[i], nyr[i], ftl[i], ftr[i], inv_ctr[i], inv_crot[i]
+                    )
                     u[i] += du
                     v[i] -= dv
                     w[i] -= dw
@@ -234,8 +255,9 @@ def make_thesis_advance(effects, listing_solver: bool, elements: int = 0):
                 now[1, b] = ey
                 ahead = compass[NEXT_X, b] * ey - compass[NEXT_Y, b] * ex  # > 0 until the next boundary
                 behind = compass[BACK_X, b] * ey - compass[BACK_Y, b] * ex  # <= 0 once past the last one
-                event[b] = (((ahead <= 0.0) | (behind > 0.0) | (counters[b, 1] >= lane[b, STOP_QUARTERS]))
-                            & (status[b] == RUNNING))
+                event[b] = ((ahead <= 0.0) | (behind > 0.0) | (counters[b, 1] >= lane[b, STOP_QUARTERS])) & (
+                    status[b] == RUNNING
+                )
                 busy |= event[b]
             if not busy:
                 continue
@@ -255,12 +277,27 @@ def make_thesis_advance(effects, listing_solver: bool, elements: int = 0):
                     compass[BACK_X, b], compass[BACK_Y, b] = boundary_direction(count[1])
                 if first > 0:
                     crossing_defl[b, first - 1] = chord_deflection(x[b::lanes], y[b::lanes])
-                if count[1] >= lane[b, STOP_QUARTERS] and unwrapped_orientation(ex, ey, count[1]) >= lane[b, STOP_ANGLE]:
+                if (
+                    count[1] >= lane[b, STOP_QUARTERS]
+                    and unwrapped_orientation(ex, ey, count[1]) >= lane[b, STOP_ANGLE]
+                ):
                     status[b] = STOPPED
                 elif monitor:
-                    if check_and_record(x[b::lanes], y[b::lanes], theta[b::lanes], u[b::lanes], v[b::lanes],
-                                        w[b::lanes], t, step, c.max_abs_strain, lane[b, T_SETTLED], count[1] >= 1,
-                                        extremes[b], failure[b]):
+                    if check_and_record(
+                        x[b::lanes],
+                        y[b::lanes],
+                        theta[b::lanes],
+                        u[b::lanes],
+                        v[b::lanes],
+                        w[b::lanes],
+                        t,
+                        step,
+                        c.max_abs_strain,
+                        lane[b, T_SETTLED],
+                        count[1] >= 1,
+                        extremes[b],
+                        failure[b],
+                    ):
                         status[b] = DIVERGED
                 ended = max(ended, status[b])
             if ended != RUNNING:

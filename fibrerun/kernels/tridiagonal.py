@@ -12,7 +12,7 @@ from __future__ import annotations
 import numpy as np
 from numba import uint64
 
-from fibrerun._jit import inlined_kernel, kernel
+from fibrerun._jit import inlined_kernel
 
 
 @inlined_kernel

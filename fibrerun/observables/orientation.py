@@ -9,6 +9,7 @@ frames, for plots and checks.
 from __future__ import annotations
 
 import math
+
 import numpy as np
 
 

@@ -5,7 +5,12 @@ bounds, the effects a scene may call for, and pulp-fibre data.
 Units throughout fibrerun: lengths in the element radius a_o, time t* = t G.
 """
 
-from fibrerun.physics.bending import bending_number_342, bending_number_343, bending_numbers, forgacs_mason_bending_number
+from fibrerun.physics.bending import (
+    bending_number_342,
+    bending_number_343,
+    bending_numbers,
+    forgacs_mason_bending_number,
+)
 from fibrerun.physics.groups import (
     LISTING_PI,
     ElementConstants,

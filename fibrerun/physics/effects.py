@@ -27,18 +27,19 @@ MOTION_MODELS = ("chain", "rigid")
 
 
 def _spring_bound(c: ElementConstants) -> dict[str, float]:
-    """The drag-damped axial spring mode: neighbours beating against each other with
-    stiffness 4 k_s* against drag 6 pi, ``dt < 2 (6 pi) / (4 k_s*)``."""
+    """dt < 2 (6 pi) / (4 k_s*): the drag-damped axial spring mode.
+
+    Neighbours beat against each other with stiffness 4 k_s* against drag 6 pi."""
     return {"axial spring": 2.0 * 6.0 * c.pi / (4.0 * c.k_s)} if c.k_s > 0 else {}
 
 
 def _bending_bound(c: ElementConstants) -> dict[str, float]:
-    """The same mode for bending against the rotational drag 8 pi, ``dt < 2 (8 pi) / (4 k_b*)``."""
+    """dt < 2 (8 pi) / (4 k_b*): the same mode for bending against the rotational drag."""
     return {"bending": 2.0 * 8.0 * c.pi / (4.0 * c.k_b)} if c.k_b > 0 else {}
 
 
 def _drag_bound(c: ElementConstants) -> dict[str, float]:
-    """Explicit Euler on the drag relaxation of the inertia: dt below twice each relaxation time."""
+    """dt < 2 C_tr / 6 pi and 2 C_rot / 8 pi: explicit Euler on the drag relaxation of the inertia."""
     tau_tr, tau_rot = relaxation_times(c)
     return {"translational drag": 2.0 * tau_tr, "rotational drag": 2.0 * tau_rot}
 
@@ -67,21 +68,37 @@ class Effect:
 
 
 EFFECTS: tuple[Effect, ...] = (
-    Effect("drag", "Stokes drag and torque of the fluid on each element (Eqs. 2.20, 2.21)",
-           explicit_bound=_drag_bound),
-    Effect("inertia", "element mass and moment of inertia, C_tr and C_rot (Eqs. 2.22, 2.23, 2.30, 2.31)",
-           required_by=("thesis",)),
+    Effect("drag", "Stokes drag and torque of the fluid on each element (Eqs. 2.20, 2.21)", explicit_bound=_drag_bound),
+    Effect(
+        "inertia",
+        "element mass and moment of inertia, C_tr and C_rot (Eqs. 2.22, 2.23, 2.30, 2.31)",
+        required_by=("thesis",),
+    ),
     Effect("stretching", "the axial bond springs, F = -k_s* (l - 2) (Eq. 2.9)", explicit_bound=_spring_bound),
-    Effect("inextensible", "instead of springs, a constraint holding every bond at rest length (Sec. 3.5, Ch. 4), "
-           "solved with the no-slip forces", schemes=IMPLICIT, excludes=("stretching",),
-           why_not="inextensible bonds need an implicit scheme (li-euler or li-bdf2)", cost=1.27),
-    Effect("bending", "bending torques between neighbours, k_b* (theta_j - theta_i) (Eq. 2.12)",
-           explicit_bound=_bending_bound),
+    Effect(
+        "inextensible",
+        "instead of springs, a constraint holding every bond at rest length (Sec. 3.5, Ch. 4), "
+        "solved with the no-slip forces",
+        schemes=IMPLICIT,
+        excludes=("stretching",),
+        why_not="inextensible bonds need an implicit scheme (li-euler or li-bdf2)",
+        cost=1.27,
+    ),
+    Effect(
+        "bending",
+        "bending torques between neighbours, k_b* (theta_j - theta_i) (Eq. 2.12)",
+        explicit_bound=_bending_bound,
+    ),
     Effect("no_slip", "the tangential no-slip impulse at each contact (Eq. 2.24, App. D)"),
-    Effect("angular_correction", "the rolling-contact correction torque (Eq. 2.26)", schemes=("thesis",),
-           rigid=False, cost=2.10,
-           why_not="the angular correction is the listing's velocity kick after the no-slip impulse of the thesis "
-                   "scheme; the implicit schemes keep rolling by the exact no-slip condition"),
+    Effect(
+        "angular_correction",
+        "the rolling-contact correction torque (Eq. 2.26)",
+        schemes=("thesis",),
+        rigid=False,
+        cost=2.10,
+        why_not="the angular correction is the listing's velocity kick after the no-slip impulse of the thesis "
+        "scheme; the implicit schemes keep rolling by the exact no-slip condition",
+    ),
 )
 
 BY_NAME: dict[str, Effect] = {e.name: e for e in EFFECTS}
@@ -116,8 +133,10 @@ def scheme_conflict(scheme: str, rigid: bool, effects: Iterable[str]) -> str | N
     for name in effects:
         effect = BY_NAME[name]
         if rigid and not effect.rigid:
-            return (f"the rigid model has no {name.replace('_', ' ')} (it acts only in the chain model); "
-                    "drop one or the other")
+            return (
+                f"the rigid model has no {name.replace('_', ' ')} (it acts only in the chain model); "
+                "drop one or the other"
+            )
         if not rigid and scheme not in effect.schemes:
             return effect.why_not
         for other in effect.excludes:
@@ -125,8 +144,10 @@ def scheme_conflict(scheme: str, rigid: bool, effects: Iterable[str]) -> str | N
                 return f"{name} replaces {other}: not both"
     for effect in EFFECTS:
         if scheme in effect.required_by and effect.name not in effects and not rigid:
-            return (f"the {scheme} scheme integrates {effect.name} explicitly and needs that effect "
-                    f"(the overdamped limit runs with li-euler or li-bdf2)")
+            return (
+                f"the {scheme} scheme integrates {effect.name} explicitly and needs that effect "
+                f"(the overdamped limit runs with li-euler or li-bdf2)"
+            )
     return None
 
 
@@ -150,9 +171,15 @@ def cost_factor(effects: Iterable[str]) -> float:
 
 def table() -> list[dict[str, str]]:
     """The table as text rows, for the documentation and ``fibrerun effects``."""
-    return [{"effect": e.name, "physics": e.physics,
-             "schemes": ", ".join(e.schemes) + (", rigid" if e.rigid else ""),
-             "required by": ", ".join(e.required_by) or "-",
-             "excludes": ", ".join(e.excludes) or "-",
-             "explicit stability bound": (e.explicit_bound.__doc__ or "").split("\n")[0] if e.explicit_bound else "-",
-             "cost": f"x{e.cost:.2f}" if e.cost != 1.0 else "base"} for e in EFFECTS]
+    return [
+        {
+            "effect": e.name,
+            "physics": e.physics,
+            "schemes": ", ".join(e.schemes) + (", rigid" if e.rigid else ""),
+            "required by": ", ".join(e.required_by) or "-",
+            "excludes": ", ".join(e.excludes) or "-",
+            "explicit stability bound": (e.explicit_bound.__doc__ or "").split("\n")[0] if e.explicit_bound else "-",
+            "cost": f"x{e.cost:.2f}" if e.cost != 1.0 else "base",
+        }
+        for e in EFFECTS
+    ]

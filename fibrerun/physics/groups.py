@@ -103,9 +103,7 @@ def element_constants(
     re_fluid = groups.Re_p / element_gravity
     if groups.inertia == "cylinder":
         c_tr = 2.0 * pi * groups.Re_p
-        c_rot = (pi / 6.0) * re_fluid * (
-            (1.0 - a**2) * s_rot * (7.0 + 3.0 * a**2) + a**2 * (4.0 + 3.0 * a**2)
-        )
+        c_rot = (pi / 6.0) * re_fluid * ((1.0 - a**2) * s_rot * (7.0 + 3.0 * a**2) + a**2 * (4.0 + 3.0 * a**2))
     else:
         c_tr = (4.0 * pi / 3.0) * re_fluid * (s_wall * (1.0 - a**3) + a**3)
         c_rot = (8.0 * pi / 15.0) * re_fluid * (s_rot * (1.0 - a**5) + a**5)
@@ -116,7 +114,6 @@ def element_constants(
         k_b=0.125 * pi * groups.k_el * (1.0 - a**4),
         pi=pi,
     )
-
 
 
 def relaxation_times(constants: ElementConstants) -> tuple[float, float]:

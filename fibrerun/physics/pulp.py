@@ -34,8 +34,14 @@ class FibreDimensions(NamedTuple):
     youngs_modulus: float
 
 
-def pulp_fibre_dimensions(*, bending_stiffness: float, diameter: float, wall_density: float,
-                          wall_thickness: float | None = None, coarseness: float | None = None) -> FibreDimensions:
+def pulp_fibre_dimensions(
+    *,
+    bending_stiffness: float,
+    diameter: float,
+    wall_density: float,
+    wall_thickness: float | None = None,
+    coarseness: float | None = None,
+) -> FibreDimensions:
     """The cylinder of pulp data: EI [N m^2], D [m], rho_w [kg/m^3], and the wall as a
     thickness t [m] or a coarseness [kg/m] (one of the two)."""
     a_o = 0.5 * diameter
@@ -43,15 +49,20 @@ def pulp_fibre_dimensions(*, bending_stiffness: float, diameter: float, wall_den
         raise PulpError("wall_thickness", "give the wall as wall_thickness or as coarseness, one of them")
     if wall_thickness is not None:
         if wall_thickness > a_o:
-            raise PulpError("wall_thickness", f"a wall of {wall_thickness:g} m is thicker than the fibre's radius "
-                                              f"({a_o:g} m)")
+            raise PulpError(
+                "wall_thickness", f"a wall of {wall_thickness:g} m is thicker than the fibre's radius ({a_o:g} m)"
+            )
         a_i = a_o - wall_thickness
     else:
+        assert coarseness is not None
         hollow = a_o * a_o - coarseness / (math.pi * wall_density)
-        if hollow < 0.0:
+        if hollow < -1e-12 * a_o * a_o:  # a solid fibre's own coarseness, less round-off, is solid
             solid = math.pi * a_o * a_o * wall_density
-            raise PulpError("coarseness", f"{coarseness:g} kg/m is more than a solid fibre of this diameter and "
-                                          f"wall density weighs ({solid:.4g} kg/m)")
-        a_i = math.sqrt(hollow)
+            raise PulpError(
+                "coarseness",
+                f"{coarseness:g} kg/m is more than a solid fibre of this diameter and "
+                f"wall density weighs ({solid:.4g} kg/m)",
+            )
+        a_i = math.sqrt(max(hollow, 0.0))
     second_moment = 0.25 * math.pi * (a_o**4 - a_i**4)
     return FibreDimensions(a_o, a_i / a_o, bending_stiffness / second_moment)

@@ -73,18 +73,18 @@ class Ladder:
     def converged(self, key: str) -> tuple[float, float, float]:
         """(extrapolated value, observed order, uncertainty) of ``key``; nan where the model
         runs are missing, did not reach it, or do not converge (``settles``)."""
-        values = [row.get(key) for _, row in self.model]
-        if len(values) < 2 or any(v is None or not math.isfinite(v) for v in values[-2:]) or not self.settles(key):
+        values = [math.nan if row.get(key) is None else float(row[key]) for _, row in self.model]
+        if len(values) < 2 or not all(math.isfinite(v) for v in values[-2:]) or not self.settles(key):
             return math.nan, math.nan, math.nan
         value = richardson(values[-2], values[-1], NOMINAL_ORDER[self.scheme])
-        order = three_step_order(*values[-3:]) if len(values) >= 3 and None not in values[-3:] else math.nan
+        order = three_step_order(*values[-3:]) if len(values) >= 3 else math.nan
         return value, order, abs(value - values[-1])
 
     def settles(self, key: str) -> bool:
         """False when halving the step changes ``key`` more each time (beyond round-off):
         the model then has no limit as dt -> 0 at these steps."""
-        values = [row.get(key) for _, row in self.model][-3:]
-        if len(values) < 3 or None in values:
+        values = [math.nan if row.get(key) is None else float(row[key]) for _, row in self.model][-3:]
+        if len(values) < 3 or not all(math.isfinite(v) for v in values):
             return True
         d1, d2 = abs(values[0] - values[1]), abs(values[1] - values[2])
         return d2 < d1 or d2 <= 1e-9 * abs(values[2])
@@ -145,13 +145,26 @@ class Comparison:
     def cells(self, flags: Flags, digits: int = 2, limit: float = 0.01, why: str | None = None) -> list[str]:
         """thesis, as computed, difference, converged, printed-routine error, share of the gap."""
         share = self.gap_share
-        gap_text = "within the printing" if math.isnan(share) and math.isfinite(self.converged) else (
-            "-" if math.isnan(share) else f"{100 * share:.0f} %")
-        return [num(self.thesis, 5), f"{self.as_computed:.{digits}f}" if self.as_computed is not None else "-",
-                flags.check(self.label, self.as_computed, self.thesis, limit, why),
-                f"{self.converged:.{digits + 1}f}" if math.isfinite(self.converged) else "-",
-                pct(rel(self.as_computed, self.converged), 3), gap_text]
+        gap_text = (
+            "within the printing"
+            if math.isnan(share) and math.isfinite(self.converged)
+            else ("-" if math.isnan(share) else f"{100 * share:.0f} %")
+        )
+        return [
+            num(self.thesis, 5),
+            f"{self.as_computed:.{digits}f}" if self.as_computed is not None else "-",
+            flags.check(self.label, self.as_computed, self.thesis, limit, why),
+            f"{self.converged:.{digits + 1}f}" if math.isfinite(self.converged) else "-",
+            pct(rel(self.as_computed, self.converged), 3),
+            gap_text,
+        ]
 
 
-COMPARISON_HEADER = ["thesis", "as computed", "difference", "converged model", "printed-routine error",
-                     "share of the gap"]
+COMPARISON_HEADER = [
+    "thesis",
+    "as computed",
+    "difference",
+    "converged model",
+    "printed-routine error",
+    "share of the gap",
+]

@@ -89,7 +89,11 @@ def to_html(blocks: list[Block], title: str) -> str:
             path = Path(b.path)
             mime = "image/gif" if path.suffix == ".gif" else "image/png"
             data = base64.b64encode(path.read_bytes()).decode()
-            body.append(f'<figure><img alt="{html.escape(b.caption)}" src="data:{mime};base64,{data}">'
-                        f"<figcaption>{_inline(b.caption)}</figcaption></figure>")
-    return (f"<!doctype html><html><head><meta charset='utf-8'><title>{html.escape(title)}</title>"
-            f"<style>{STYLE}</style></head><body>{''.join(body)}</body></html>\n")
+            body.append(
+                f'<figure><img alt="{html.escape(b.caption)}" src="data:{mime};base64,{data}">'
+                f"<figcaption>{_inline(b.caption)}</figcaption></figure>"
+            )
+    return (
+        f"<!doctype html><html><head><meta charset='utf-8'><title>{html.escape(title)}</title>"
+        f"<style>{STYLE}</style></head><body>{''.join(body)}</body></html>\n"
+    )

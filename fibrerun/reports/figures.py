@@ -62,8 +62,9 @@ def _nearest(traj: Trajectory, t: float) -> int:
     return int(np.argmin(np.abs(traj.t - t)))
 
 
-def orientation_against_jeffery(trajs: dict[str, Trajectory], r_e_thesis: float, n: int, path: Path,
-                                title: str) -> Plotted:
+def orientation_against_jeffery(
+    trajs: dict[str, Trajectory], r_e_thesis: float, n: int, path: Path, title: str
+) -> Plotted:
     """Figs. 3.16 and 3.18: phi(t*) against Jeffery's equation (Eq. 1.4)."""
     fig, ax = plt.subplots(figsize=(7, 4))
     t_max = 0.0
@@ -170,8 +171,20 @@ def tip_orbits(trajs: dict[str, Trajectory], path: Path, title: str) -> Plotted:
     return _save(fig, path)
 
 
-def against(x_ours, y_ours, x_thesis, y_thesis, path: Path, title: str, xlabel: str, ylabel: str, *,
-            logx: bool = False, extra: dict[str, tuple] | None = None, ours_label: str = "as computed") -> Plotted:
+def against(
+    x_ours,
+    y_ours,
+    x_thesis,
+    y_thesis,
+    path: Path,
+    title: str,
+    xlabel: str,
+    ylabel: str,
+    *,
+    logx: bool = False,
+    extra: dict[str, tuple] | None = None,
+    ours_label: str = "as computed",
+) -> Plotted:
     """Figs. 3.22 and E.26: one quantity against another, ours beside the thesis's."""
     fig, ax = plt.subplots(figsize=(6, 4))
     ax.plot(x_thesis, y_thesis, "s", mfc="none", color=THESIS_COLOUR, label="thesis")
@@ -187,8 +200,9 @@ def against(x_ours, y_ours, x_thesis, y_thesis, path: Path, title: str, xlabel: 
     return _save(fig, path)
 
 
-def period_ratio_against_bending(series: dict[str, tuple], path: Path,
-                                 marks: dict[str, tuple[float, str]] | None = None) -> Plotted:
+def period_ratio_against_bending(
+    series: dict[str, tuple], path: Path, marks: dict[str, tuple[float, str]] | None = None
+) -> Plotted:
     """Fig. 3.25: TG / TG_rigid against B by Eq. 3.42 (a) and Eq. 3.43 (b); ``marks``: a
     vertical line at a B value, with its label, per panel key."""
     fig, axes = plt.subplots(1, 2, figsize=(10, 4), sharey=True, layout="constrained")
@@ -199,8 +213,16 @@ def period_ratio_against_bending(series: dict[str, tuple], path: Path,
         if marks and key in marks:
             value, text = marks[key]
             ax.axvline(value, color="0.4", ls="--", lw=0.8)
-            ax.annotate(text, (value, 0.03), xycoords=("data", "axes fraction"), xytext=(-4, 0),
-                        textcoords="offset points", fontsize=7, ha="right", va="bottom")
+            ax.annotate(
+                text,
+                (value, 0.03),
+                xycoords=("data", "axes fraction"),
+                xytext=(-4, 0),
+                textcoords="offset points",
+                fontsize=7,
+                ha="right",
+                va="bottom",
+            )
         ax.set_xscale("log")
         ax.set_xlabel("B")
         ax.set_title(name)
@@ -220,7 +242,7 @@ def tumble_animation(traj: Trajectory, t_from: float, t_to: float, path: Path, t
     half = 0.55 * max(np.ptp(xs), np.ptp(ys))
     cx, cy = 0.5 * (xs.min() + xs.max()), 0.5 * (ys.min() + ys.max())
     fig, ax = plt.subplots(figsize=(4.8, 4.8), layout="constrained")
-    line, = ax.plot([], [], "o-", ms=2, color=OURS_COLOUR)
+    (line,) = ax.plot([], [], "o-", ms=2, color=OURS_COLOUR)
     label = ax.text(0.03, 0.95, "", transform=ax.transAxes, va="top", fontsize=9)
     ax.set_xlim(cx - half, cx + half)
     ax.set_ylim(cy - half, cy + half)
@@ -238,9 +260,11 @@ def tumble_animation(traj: Trajectory, t_from: float, t_to: float, path: Path, t
         line.set_data(*shapes[k])
         label.set_text(f"t* = {traj.t[i]:.1f}\nphi = {phi[i]:.0f} deg")
         fig.canvas.draw()
-        frame = Image.fromarray(np.asarray(fig.canvas.buffer_rgba())[..., :3])
+        rgba = np.asarray(fig.canvas.buffer_rgba())  # type: ignore[attr-defined]  # the Agg canvas has it
+        frame = Image.fromarray(rgba[..., :3])
         images.append(frame.quantize(colors=64, method=Image.Quantize.FASTOCTREE))
     plt.close(fig)
-    write_atomic(path, lambda fh: images[0].save(fh, format="GIF", save_all=True, append_images=images[1:],
-                                                 duration=83, loop=0))
+    write_atomic(
+        path, lambda fh: images[0].save(fh, format="GIF", save_all=True, append_images=images[1:], duration=83, loop=0)
+    )
     return Plotted(path, len(idx) * traj.x.shape[1])

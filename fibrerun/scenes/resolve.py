@@ -30,7 +30,6 @@ from fibrerun.physics import (
     relaxation_times,
 )
 from fibrerun.physics.effects import EffectFlags, effect_flags, explicit_bounds
-from fibrerun.physics.pulp import pulp_fibre_dimensions
 from fibrerun.physics.stability import auto_dt, rigid_dt
 from fibrerun.scenes.schema import At, Scene
 from fibrerun.scenes.yamlio import Located, SceneError, load_yaml_file, load_yaml_text
@@ -213,6 +212,12 @@ class ResolvedScene:
             return auto_dt(self.scene.integrator.scheme, self.constants, self.effects)
         return float(dt)
 
+    @property
+    def adaptive_tol(self) -> float | None:
+        """The local error per step of adaptive stepping (fibre lengths), None for fixed steps."""
+        adaptive = self.scene.integrator.adaptive
+        return float(adaptive.tol) if adaptive is not None and self.plan.adaptive else None
+
     @cached_property
     def stable_dt(self) -> float | None:
         """The explicit scheme's stability bound (None for the implicit schemes)."""
@@ -226,6 +231,7 @@ class ResolvedScene:
         stop = self.scene.stop
         if stop.t_end is not None:
             return float(stop.t_end)
+        assert stop.angle_deg is not None
         return 50.0 * self.elements * stop.angle_deg / 360.0 + 50.0
 
     @property
@@ -296,10 +302,10 @@ class ResolvedScene:
             stop_angle=stop_angle,
             stop_quarters=int(stop_angle // 90.0) if math.isfinite(stop_angle) else np.iinfo(np.int64).max,
             monitor_every=1 if self.plan.adaptive else max(1, round(MONITOR_INTERVAL / dt)),
-            tol=float(self.scene.integrator.adaptive.tol) if self.plan.adaptive else 0.0,
+            tol=self.adaptive_tol or 0.0,
         )
 
-    def describe(self) -> dict[str, float | int | str]:
+    def describe(self) -> dict[str, float | int | str | None]:
         """The dimensionless groups and constants, for summaries and result tables."""
         g, c = self.groups, self.constants
         return {
@@ -321,11 +327,8 @@ def resolve_scene(scene: Scene) -> ResolvedScene:
     """Resolve a validated scene (any form of fibre) to groups and constants."""
     fibre = scene.fibre
     if fibre.dimensional:
-        cylinder = (pulp_fibre_dimensions(bending_stiffness=fibre.bending_stiffness, diameter=fibre.diameter,
-                                          wall_density=fibre.wall_density, wall_thickness=fibre.wall_thickness,
-                                          coarseness=fibre.coarseness)
-                    if fibre.form == "pulp" else (fibre.outer_radius, fibre.wall_ratio, fibre.youngs_modulus))
-        outer_radius, wall_ratio, youngs_modulus = cylinder
+        outer_radius, wall_ratio, youngs_modulus = fibre.cylinder()
+        assert scene.fluid is not None and fibre.wall_density is not None
         groups = groups_from_physical(
             elements=fibre.elements,
             outer_radius=outer_radius,
@@ -338,6 +341,7 @@ def resolve_scene(scene: Scene) -> ResolvedScene:
             inertia=fibre.inertia,
         )
     else:
+        assert fibre.k_el is not None and fibre.Re_p is not None
         groups = Groups(
             elements=fibre.elements,
             k_el=fibre.k_el,
@@ -365,7 +369,9 @@ def load_scene(source: str | Path | dict, *, name: str = "<scene>") -> ResolvedS
     """Read (a path, YAML text, or a mapping), validate and resolve a scene."""
     if isinstance(source, dict):
         located = Located(data=source, source=name)
-    elif isinstance(source, Path) or (isinstance(source, str) and "\n" not in source and source.endswith((".yaml", ".yml"))):
+    elif isinstance(source, Path) or (
+        isinstance(source, str) and "\n" not in source and source.endswith((".yaml", ".yml"))
+    ):
         located = load_yaml_file(source)
     else:
         located = load_yaml_text(source, source=name)

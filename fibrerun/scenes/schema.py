@@ -24,7 +24,7 @@ from typing import Annotated, Literal
 from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, model_validator
 
 from fibrerun.physics.effects import BY_NAME, DEFAULT_EFFECTS, NAMES, SCHEMES, scheme_conflict
-from fibrerun.physics.pulp import PulpError, pulp_fibre_dimensions
+from fibrerun.physics.pulp import FibreDimensions, PulpError, pulp_fibre_dimensions
 
 Positive = Annotated[float, Field(gt=0.0, allow_inf_nan=False)]
 Finite = Annotated[float, Field(allow_inf_nan=False)]
@@ -103,29 +103,52 @@ class Fibre(_Strict):
         forms = [form for form, keys in given.items() if keys]
         if len(forms) > 1:
             first, second = forms[:2]
-            raise At(given[second][0], f"the fibre is given in two forms, {first} ({', '.join(given[first])}) and "
-                     f"{second} ({', '.join(given[second])}): give one (dimensional: outer_radius, wall_density, "
-                     "youngs_modulus; groups: k_el, Re_p; pulp: bending_stiffness, diameter, wall_density, "
-                     "wall_thickness or coarseness)")
+            raise At(
+                given[second][0],
+                f"the fibre is given in two forms, {first} ({', '.join(given[first])}) and "
+                f"{second} ({', '.join(given[second])}): give one (dimensional: outer_radius, wall_density, "
+                "youngs_modulus; groups: k_el, Re_p; pulp: bending_stiffness, diameter, wall_density, "
+                "wall_thickness or coarseness)",
+            )
         form = self.form
-        needed = {"dimensional": ("outer_radius", "wall_density", "youngs_modulus"), "groups": ("k_el", "Re_p"),
-                  "pulp": ("bending_stiffness", "diameter", "wall_density")}[form]
+        needed = {
+            "dimensional": ("outer_radius", "wall_density", "youngs_modulus"),
+            "groups": ("k_el", "Re_p"),
+            "pulp": ("bending_stiffness", "diameter", "wall_density"),
+        }[form]
         missing = [k for k in needed if getattr(self, k) is None]
         if missing:
-            raise At(missing[0], "missing: the fibre needs " + ", ".join(missing)
-                     + (" (or the dimensional outer_radius, wall_density, youngs_modulus)" if form == "groups" else ""))
+            raise At(
+                missing[0],
+                "missing: the fibre needs "
+                + ", ".join(missing)
+                + (" (or the dimensional outer_radius, wall_density, youngs_modulus)" if form == "groups" else ""),
+            )
         if form == "groups" and self.wall_ratio > 0.0 and self.density_ratio is None:
             raise At("density_ratio", "missing: a hollow fibre (wall_ratio > 0) given by its groups needs it")
         if form == "pulp":
             if self.wall_ratio != 0.0:
                 raise At("wall_ratio", "a fibre given as pulp data has its wall as wall_thickness or coarseness")
             try:
-                pulp_fibre_dimensions(bending_stiffness=self.bending_stiffness, diameter=self.diameter,
-                                      wall_density=self.wall_density, wall_thickness=self.wall_thickness,
-                                      coarseness=self.coarseness)
+                self.cylinder()
             except PulpError as exc:
                 raise At(exc.key, str(exc)) from None
         return self
+
+    def cylinder(self) -> FibreDimensions:
+        """The hollow cylinder of a dimensional or pulp-form fibre: outer radius [m], a*, E [Pa]."""
+        assert self.wall_density is not None
+        if self.form == "pulp":
+            assert self.bending_stiffness is not None and self.diameter is not None
+            return pulp_fibre_dimensions(
+                bending_stiffness=self.bending_stiffness,
+                diameter=self.diameter,
+                wall_density=self.wall_density,
+                wall_thickness=self.wall_thickness,
+                coarseness=self.coarseness,
+            )
+        assert self.outer_radius is not None and self.youngs_modulus is not None
+        return FibreDimensions(self.outer_radius, self.wall_ratio, self.youngs_modulus)
 
 
 FIBRE_FORMS = {
@@ -183,7 +206,7 @@ class Integrator(_Strict):
     ``thesis`` is the listing's explicit scheme (``tridiagonal``: an exact Thomas solve or
     the printed, inexact subroutine); ``li-euler`` and ``li-bdf2`` are linearly implicit,
     first and second order, with the no-slip condition exact. ``dt: auto`` picks a safe
-    step (``fibrerun.stability``); ``adaptive: {tol: 1.0e-6}`` in place of dt controls the
+    step (``fibrerun.physics.stability``); ``adaptive: {tol: 1.0e-6}`` in place of dt controls the
     step by its error (li-euler with step doubling).
     """
 
@@ -304,6 +327,9 @@ class Scene(_Strict):
         for i, kink in enumerate(self.fibre.kinks):
             bond = round(kink.at * self.fibre.elements)
             if not 1 <= bond <= self.fibre.elements - 1:
-                raise At(f"fibre.kinks.{i}.at", f"{kink.at} lies on no bond of a {self.fibre.elements}-element fibre "
-                         f"(bonds sit at j/N, j = 1 .. N-1)")
+                raise At(
+                    f"fibre.kinks.{i}.at",
+                    f"{kink.at} lies on no bond of a {self.fibre.elements}-element fibre "
+                    f"(bonds sit at j/N, j = 1 .. N-1)",
+                )
         return self

@@ -73,8 +73,12 @@ class Stepper:
 
 def _warn_unstable(resolved: ResolvedScene) -> None:
     if resolved.stable_dt is not None and resolved.dt > resolved.stable_dt:
-        warnings.warn(f"dt = {resolved.dt:.3g} is above the thesis scheme's stable step, about {resolved.stable_dt:.3g} "
-                      f"(fibrerun.physics.stability); expect a divergence", StabilityWarning, stacklevel=4)
+        warnings.warn(
+            f"dt = {resolved.dt:.3g} is above the thesis scheme's stable step, about {resolved.stable_dt:.3g} "
+            f"(fibrerun.physics.stability); expect a divergence",
+            StabilityWarning,
+            stacklevel=4,
+        )
 
 
 def run_scene(resolved: ResolvedScene, progress: Progress | None = None) -> RunResult:
@@ -105,7 +109,7 @@ def run_scenes(resolveds: list[ResolvedScene], max_lanes: int = MAX_LANES) -> li
     for members in groups.values():
         start = 0
         for size in lane_blocks(len(members), max_lanes):
-            block = members[start:start + size]
+            block = members[start : start + size]
             start += size
             runs = [block] if batched_block(size, max_lanes) else [[i] for i in block]
             for run in runs:
@@ -125,10 +129,19 @@ def _run_together(resolveds: list[ResolvedScene], progress: Progress | None = No
     batched = len(resolveds) > 1
     compile_s = [compile_kernel(first, batched)] * len(resolveds)
     lanes = scheme.allocate(resolveds, LANE_BLOCK if batched else 1)
-    run = _Run(resolveds, scheme, [[lanes.positions(b)] for b in range(len(resolveds))],
-               [[0.0] for _ in resolveds], [0.0] * len(resolveds), compile_s, [None] * len(resolveds), progress)
-    remaining = run.advance(scheme.kernel(first, batched), lanes, list(enumerate(range(len(resolveds)))),
-                            min(BLOCK_MIN, len(resolveds)))
+    run = _Run(
+        resolveds,
+        scheme,
+        [[lanes.positions(b)] for b in range(len(resolveds))],
+        [[0.0] for _ in resolveds],
+        [0.0] * len(resolveds),
+        compile_s,
+        [None] * len(resolveds),
+        progress,
+    )
+    remaining = run.advance(
+        scheme.kernel(first, batched), lanes, list(enumerate(range(len(resolveds)))), min(BLOCK_MIN, len(resolveds))
+    )
     if remaining:
         compile_alone = compile_kernel(first)
         for b, i in remaining:

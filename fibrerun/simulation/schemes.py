@@ -52,7 +52,7 @@ from fibrerun.kernels.layout import (
 )
 from fibrerun.kernels.orientation import boundary_direction
 from fibrerun.kernels.rigid import make_rigid_advance
-from fibrerun.kernels.stepping import RUNNING, STOPPED, StepConstants
+from fibrerun.kernels.stepping import STOPPED, StepConstants
 from fibrerun.kernels.thesis import make_thesis_advance
 from fibrerun.scenes.resolve import ResolvedScene
 from fibrerun.simulation.summary import KernelOutcome
@@ -87,8 +87,9 @@ def crossing_slots(resolved: ResolvedScene) -> int:
     return max(4, by_angle if stop.t_end is None else max(by_angle, by_time))
 
 
-def fibre_arrays(resolved: ResolvedScene, history: np.ndarray | None = None,
-                 system: np.ndarray | None = None) -> FibreArrays:
+def fibre_arrays(
+    resolved: ResolvedScene, history: np.ndarray | None = None, system: np.ndarray | None = None
+) -> FibreArrays:
     """Freshly allocated arguments for one run from the scene's start, with the scheme's
     own ``history`` and ``system`` (placeholders where it has none)."""
     n = resolved.elements
@@ -100,10 +101,23 @@ def fibre_arrays(resolved: ResolvedScene, history: np.ndarray | None = None,
     crossing_t = np.full(crossing_slots(resolved), np.nan)
     extremes = np.zeros(N_EXTREMES)
     extremes[STRAIN_MIN], extremes[STRAIN_MAX] = math.inf, -math.inf
-    return FibreArrays(state, np.zeros((1, 1)) if history is None else history, ks, kb, alpha, npi,
-                       np.zeros((N_WORK, max(n + 1, 7))), np.zeros(1) if system is None else system,
-                       resolved.step_constants(), orient, counters, crossing_t, np.full_like(crossing_t, np.nan),
-                       extremes, np.zeros(N_FAILURE))
+    return FibreArrays(
+        state,
+        np.zeros((1, 1)) if history is None else history,
+        ks,
+        kb,
+        alpha,
+        npi,
+        np.zeros((N_WORK, max(n + 1, 7))),
+        np.zeros(1) if system is None else system,
+        resolved.step_constants(),
+        orient,
+        counters,
+        crossing_t,
+        np.full_like(crossing_t, np.nan),
+        extremes,
+        np.zeros(N_FAILURE),
+    )
 
 
 class Scheme:
@@ -185,7 +199,7 @@ class ThesisLanes(NamedTuple):
     def state(self) -> np.ndarray:
         """The state rows (N_STATE, N B), a view into the arena."""
         rows = self.rows
-        return rows[STATE_ROW:STATE_ROW + N_STATE, :rows.shape[1] - self.lanes]
+        return rows[STATE_ROW : STATE_ROW + N_STATE, : rows.shape[1] - self.lanes]
 
     def fibre(self, array: np.ndarray, b: int) -> np.ndarray:
         """Fibre b's part of a lane-minor array (rows kept), as a contiguous copy."""
@@ -206,19 +220,35 @@ class ThesisLanes(NamedTuple):
 
     def outcome(self, b: int, resolved: ResolvedScene) -> KernelOutcome:
         slots = crossing_slots(resolved)
-        return KernelOutcome(int(self.status[b]), self.fibre(self.state, b), self.counters[b],
-                             self.crossing_t[b, :slots], self.crossing_defl[b, :slots], self.extremes[b],
-                             self.failure[b], self.time(b))
+        return KernelOutcome(
+            int(self.status[b]),
+            self.fibre(self.state, b),
+            self.counters[b],
+            self.crossing_t[b, :slots],
+            self.crossing_defl[b, :slots],
+            self.extremes[b],
+            self.failure[b],
+            self.time(b),
+        )
 
     def alone(self, b: int) -> ThesisLanes:
         """Fibre b's arguments for the one-fibre kernel, a copy that goes on where it is."""
         arena = _aligned_zeros(self.arena.size // self.lanes)
         arena[:] = self.fibre(self.rows, b).ravel()
         one = slice(b, b + 1)
-        return ThesisLanes(arena, self.consts, self.lane[one].copy(), self.ends[..., one].copy(),
-                           self.compass[:, one].copy(), self.counters[one].copy(), self.crossing_t[one].copy(),
-                           self.crossing_defl[one].copy(), self.extremes[one].copy(), self.failure[one].copy(),
-                           self.status[one].copy())
+        return ThesisLanes(
+            arena,
+            self.consts,
+            self.lane[one].copy(),
+            self.ends[..., one].copy(),
+            self.compass[:, one].copy(),
+            self.counters[one].copy(),
+            self.crossing_t[one].copy(),
+            self.crossing_defl[one].copy(),
+            self.extremes[one].copy(),
+            self.failure[one].copy(),
+            self.status[one].copy(),
+        )
 
 
 def _aligned_zeros(count: int) -> np.ndarray:
@@ -228,7 +258,7 @@ def _aligned_zeros(count: int) -> np.ndarray:
     differ from one process to the next by up to 25 %)."""
     buffer = np.zeros(count + 8)
     start = (-buffer.ctypes.data % 64) // 8
-    return buffer[start:start + count]
+    return buffer[start : start + count]
 
 
 def _coefficients(c: StepConstants, n: int) -> np.ndarray:
@@ -247,8 +277,15 @@ class ThesisScheme(Scheme):
     def batch_key(self, resolved: ResolvedScene) -> tuple:
         """What must agree within a batch; fibre constants and kinks, fluid, start and stop may differ."""
         scene = resolved.scene
-        return (resolved.elements, resolved.dt, resolved.plan.effects, resolved.plan.solver,
-                float(resolved.constants.pi), scene.guard.max_abs_strain, scene.record.every if scene.record else None)
+        return (
+            resolved.elements,
+            resolved.dt,
+            resolved.plan.effects,
+            resolved.plan.solver,
+            float(resolved.constants.pi),
+            scene.guard.max_abs_strain,
+            scene.record.every if scene.record else None,
+        )
 
     def kernel_key(self, resolved: ResolvedScene, batched: bool = False) -> tuple:
         plan = resolved.plan
@@ -259,8 +296,10 @@ class ThesisScheme(Scheme):
 
     def describe(self, key: tuple) -> str:
         _, effects, listing, elements = key
-        return (f"thesis scheme, {f'a block of {LANE_BLOCK} fibres of N = {elements}' if elements else 'one fibre'}, "
-                f"{'printed' if listing else 'exact'} tridiagonal solve; {_effects_text(effects)}")
+        return (
+            f"thesis scheme, {f'a block of {LANE_BLOCK} fibres of N = {elements}' if elements else 'one fibre'}, "
+            f"{'printed' if listing else 'exact'} tridiagonal solve; {_effects_text(effects)}"
+        )
 
     def vectorisation(self, key: tuple) -> tuple[int, int | None]:
         """One fibre: the common width. A block: one vector across its ``LANE_BLOCK`` fibres
@@ -284,7 +323,7 @@ class ThesisScheme(Scheme):
 
         def interleave(first_row: int, rows_of_fibre: list[np.ndarray]) -> None:
             count, length = rows_of_fibre[0].shape
-            rows[first_row:first_row + count, :length * lanes] = np.stack(rows_of_fibre, axis=-1).reshape(count, -1)
+            rows[first_row : first_row + count, : length * lanes] = np.stack(rows_of_fibre, axis=-1).reshape(count, -1)
 
         interleave(STATE_ROW, [a.state for a in fibres])
         interleave(COEF_ROW, [_coefficients(a.consts, n) for a in fibres])
@@ -299,16 +338,24 @@ class ThesisScheme(Scheme):
         quarters = [int(a.counters[QUARTERS]) for a in fibres]
         compass = np.array([[*boundary_direction(q + 1), *boundary_direction(q)] for q in quarters]).T
         status = np.zeros(lanes, dtype=np.int64)
-        status[len(singles):] = STOPPED
+        status[len(singles) :] = STOPPED
 
         def padded(array):
             return np.concatenate([array, np.full(slots - array.size, np.nan)])
 
         return ThesisLanes(
-            arena, singles[0].consts, lane, ends, np.ascontiguousarray(compass),
-            np.stack([a.counters for a in fibres]), np.stack([padded(a.crossing_t) for a in fibres]),
-            np.stack([padded(a.crossing_defl) for a in fibres]), np.stack([a.extremes for a in fibres]),
-            np.stack([a.failure for a in fibres]), status)
+            arena,
+            singles[0].consts,
+            lane,
+            ends,
+            np.ascontiguousarray(compass),
+            np.stack([a.counters for a in fibres]),
+            np.stack([padded(a.crossing_t) for a in fibres]),
+            np.stack([padded(a.crossing_defl) for a in fibres]),
+            np.stack([a.extremes for a in fibres]),
+            np.stack([a.failure for a in fibres]),
+            status,
+        )
 
     def advance(self, kernel, args: ThesisLanes, n_steps: int, t_stop: float) -> None:
         kernel(*args, n_steps)
@@ -339,8 +386,9 @@ class FibreLanes(NamedTuple):
 
     def outcome(self, b: int, resolved: ResolvedScene) -> KernelOutcome:
         a = self.args
-        return KernelOutcome(int(self.status[0]), a.state, a.counters, a.crossing_t, a.crossing_defl, a.extremes,
-                             a.failure, self.time())
+        return KernelOutcome(
+            int(self.status[0]), a.state, a.counters, a.crossing_t, a.crossing_defl, a.extremes, a.failure, self.time()
+        )
 
 
 class _OneFibreScheme(Scheme):
@@ -356,8 +404,9 @@ class _OneFibreScheme(Scheme):
         if len(resolveds) != 1 or lanes != 1:
             raise ValueError(f"the {self.name} scheme advances one fibre at a time")
         r = resolveds[0]
-        return FibreLanes(fibre_arrays(r, self.history(r), self.system(r)), np.zeros(1, dtype=np.int64),
-                          r.plan.adaptive)
+        return FibreLanes(
+            fibre_arrays(r, self.history(r), self.system(r)), np.zeros(1, dtype=np.int64), r.plan.adaptive
+        )
 
     def advance(self, kernel, lanes: FibreLanes, n_steps: int, t_stop: float) -> None:
         lanes.status[0] = kernel(*lanes.args, n_steps, t_stop)

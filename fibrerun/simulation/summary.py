@@ -47,26 +47,35 @@ class Field:
         return pa.field(self.name, self.type, metadata={"unit": self.unit} if self.unit else None)
 
 
-F, I, S = pa.float64(), pa.int64(), pa.string()
+F, INT, S = pa.float64(), pa.int64(), pa.string()
 FLOATS = pa.list_(F)
 
 NAMED_ANGLES = tuple(range(90, 721, 90))
 """The crossings with a key of their own, t90 ... t720 (two turns); ``crossing_times`` has all."""
 
 
-
 def _crossing(angle: int) -> Field:
-    return Field(f"t{angle}", F, "t*", f"first time the end-to-end vector's phi (clockwise from +y) passes {angle} "
-                 "deg, step-resolved (interpolated within the step)")
+    return Field(
+        f"t{angle}",
+        F,
+        "t*",
+        f"first time the end-to-end vector's phi (clockwise from +y) passes {angle} "
+        "deg, step-resolved (interpolated within the step)",
+    )
 
 
 SUMMARY: tuple[Field, ...] = (
     *(_crossing(a) for a in NAMED_ANGLES[:4]),
     Field("TG", F, "t*", "the period TG = 2 (t360 - t180) (App. E)", "TG = 2 (t360 - t180)"),
-    Field("deflection_at_180", F, "fibre lengths", "largest distance of an element from the end-to-end chord as "
-          "phi passes 180 deg", "deflection at 180 deg"),
+    Field(
+        "deflection_at_180",
+        F,
+        "fibre lengths",
+        "largest distance of an element from the end-to-end chord as phi passes 180 deg",
+        "deflection at 180 deg",
+    ),
     Field("max_deflection", F, "fibre lengths", "largest chord deflection over the run", "max deflection"),
-    Field("steps", I, "steps", "time steps taken"),
+    Field("steps", INT, "steps", "time steps taken"),
     Field("status", S, None, "ok, or diverged (the guard fired: see error)"),
     Field("wall_s", F, "s", "kernel time of the run (a batched fibre's share of its batch)"),
     Field("compile_s", F, "s", "compiling or loading the run's kernel"),
@@ -76,20 +85,40 @@ SUMMARY: tuple[Field, ...] = (
     Field("crossing_times", FLOATS, "t*", "every quarter-turn crossing reached: phi = 90, 180, 270, ... deg"),
     Field("quadrant_times", FLOATS, "t*", "the time each quarter turn took (at least four, None where not reached)"),
     Field("deflection_at_crossings", FLOATS, "fibre lengths", "the chord deflection at each crossing"),
-    Field("max_relative_speed", F, "a_o G", "largest speed of a tip relative to the fluid at its centre, after the "
-          "start-up transient", "max relative speed"),
-    Field("max_tip_edge_slip_x", F, "a_o G", "largest x slip of a tip element's outer edge against the fluid "
-          "(Sec. 3.4's relative speed)", "max tip-edge x slip"),
-    Field("max_profile_pct", F, "% of the midpoint length", "largest y extent, 100 (max y - min y) / 2 (N - 1), "
-          "after the first alignment", "max profile"),
+    Field(
+        "max_relative_speed",
+        F,
+        "a_o G",
+        "largest speed of a tip relative to the fluid at its centre, after the start-up transient",
+        "max relative speed",
+    ),
+    Field(
+        "max_tip_edge_slip_x",
+        F,
+        "a_o G",
+        "largest x slip of a tip element's outer edge against the fluid (Sec. 3.4's relative speed)",
+        "max tip-edge x slip",
+    ),
+    Field(
+        "max_profile_pct",
+        F,
+        "% of the midpoint length",
+        "largest y extent, 100 (max y - min y) / 2 (N - 1), after the first alignment",
+        "max profile",
+    ),
     Field("strain_min", F, "1", "least bond strain (l - 2) / 2 over the run", "bond strain, least"),
     Field("strain_max", F, "1", "largest bond strain over the run", "bond strain, largest"),
-    Field("centroid_lag", F, "fibre lengths", "the centroid's lag behind the fluid at its start height, "
-          "(y_c0 t - (x_c - x_c0)) / L", "centroid lag"),
+    Field(
+        "centroid_lag",
+        F,
+        "fibre lengths",
+        "the centroid's lag behind the fluid at its start height, (y_c0 t - (x_c - x_c0)) / L",
+        "centroid lag",
+    ),
     Field("t_final", F, "t*", "where the run ended"),
-    Field("steps_rejected", I, "steps", "adaptive steps rejected by the error control"),
-    Field("element_steps", I, "element-steps", "steps times N, the unit of cost"),
-    Field("lanes", I, "fibres", "fibres advanced together in the run's kernel"),
+    Field("steps_rejected", INT, "steps", "adaptive steps rejected by the error control"),
+    Field("element_steps", INT, "element-steps", "steps times N, the unit of cost"),
+    Field("lanes", INT, "fibres", "fibres advanced together in the run's kernel"),
     Field("scheme", S, None, "the integrator: thesis, li-euler or li-bdf2 (the scene's; the rigid model takes RK4)"),
     Field("dt", F, "t*", "the fixed step used (None for adaptive steps)"),
     Field("dt_mean", F, "t*", "t_final over steps: the step actually used, on average"),
@@ -98,7 +127,7 @@ SUMMARY: tuple[Field, ...] = (
     Field("motion_reason", S, None, "why that motion model ran"),
     Field("scene_hash", S, None, "the scene's identity (``fibrerun.scenes.resolve.scene_hash``)"),
     Field("fibrerun_version", S),
-    Field("N", I, "elements", "elements N, the cylindrical aspect ratio r_c"),
+    Field("N", INT, "elements", "elements N, the cylindrical aspect ratio r_c"),
     Field("k_el", F, "1", "E / (eta G) (Eq. 2.34)"),
     Field("Re_p", F, "1", "particle Reynolds number a_o^2 rho_e G / eta"),
     Field("wall_ratio", F, "1", "a* = a_i / a_o (Eq. 2.33)"),
@@ -124,8 +153,11 @@ def checked(row: dict[str, Any], keys: Iterable[str]) -> dict[str, Any]:
     keys = tuple(keys)
     extra, missing = set(row) - set(keys), set(keys) - set(row)
     if extra or missing:
-        raise UnknownKeys(f"unknown keys {sorted(extra)}" * bool(extra) + " " * bool(extra and missing)
-                          + f"missing keys {sorted(missing)}" * bool(missing))
+        raise UnknownKeys(
+            f"unknown keys {sorted(extra)}" * bool(extra)
+            + " " * bool(extra and missing)
+            + f"missing keys {sorted(missing)}" * bool(missing)
+        )
     return row
 
 
@@ -153,13 +185,14 @@ def crossing_summary(crossing_t: np.ndarray, crossing_defl: np.ndarray) -> dict[
     (always to 360 degrees), TG = 2 (t360 - t180) (App. E) and the deflections."""
     reached = np.flatnonzero(np.isfinite(crossing_t))
     last = max(4, int(reached[-1]) + 1 if reached.size else 0)
-    out: dict[str, Any] = {f"t{a}": _finite_or_none(crossing_t[k]) if k < crossing_t.size else None
-                           for k, a in enumerate(NAMED_ANGLES)}
+    out: dict[str, Any] = {
+        f"t{a}": _finite_or_none(crossing_t[k]) if k < crossing_t.size else None for k, a in enumerate(NAMED_ANGLES)
+    }
     times = np.concatenate([[0.0], crossing_t[:last]])
     tg = 2.0 * (crossing_t[3] - crossing_t[1]) if crossing_t.size >= 4 else math.nan
     out["TG"] = _finite_or_none(tg)
     out["deflection_at_180"] = _finite_or_none(crossing_defl[1]) if crossing_defl.size > 1 else None
-    out["crossing_times"] = [float(t) for t in crossing_t[:reached[-1] + 1]] if reached.size else []
+    out["crossing_times"] = [float(t) for t in crossing_t[: reached[-1] + 1]] if reached.size else []
     out["quadrant_times"] = [_finite_or_none(d) for d in np.diff(times)]
     out["deflection_at_crossings"] = [_finite_or_none(d) for d in crossing_defl[:last]]
     return out
@@ -180,8 +213,9 @@ def instability(outcome: KernelOutcome) -> NumericalInstability | None:
     return NumericalInstability(float(f[0]), int(f[1]), int(f[2]), quantity, float(f[3]))
 
 
-def summarise(resolved: ResolvedScene, outcome: KernelOutcome, wall_s: float, compile_s: float,
-              lanes: int) -> dict[str, Any]:
+def summarise(
+    resolved: ResolvedScene, outcome: KernelOutcome, wall_s: float, compile_s: float, lanes: int
+) -> dict[str, Any]:
     """The summary of one run (keys and order of ``SUMMARY``)."""
     plan = resolved.plan
     extremes = outcome.extremes
@@ -210,7 +244,7 @@ def summarise(resolved: ResolvedScene, outcome: KernelOutcome, wall_s: float, co
         "scheme": plan.scheme,
         "dt": None if plan.adaptive else resolved.dt,
         "dt_mean": outcome.t_final / steps if steps else None,
-        "adaptive_tol": resolved.scene.integrator.adaptive.tol if plan.adaptive else None,
+        "adaptive_tol": resolved.adaptive_tol,
         "motion_model": plan.motion,
         "motion_reason": plan.motion_reason,
         "scene_hash": resolved.hash,
@@ -245,19 +279,26 @@ def format_summary(summary: dict[str, Any], source: str) -> str:
         f"fibrerun {s['fibrerun_version']}  {source}  (scene {s['scene_hash']})",
         "  " + "  ".join(f"{k} = {format_number(s[k])}" for k in GROUP_KEYS),
         f"  {s['motion_model']} model ({s['motion_reason']}), scheme {s['scheme']}, "
-        + (f"adaptive tol = {format_number(s['adaptive_tol'])} ({s['steps_rejected']} steps rejected, mean dt = "
-           f"{format_number(s['dt_mean'], 3)})" if s["adaptive_tol"] else f"dt = {format_number(s['dt'])}")
+        + (
+            f"adaptive tol = {format_number(s['adaptive_tol'])} ({s['steps_rejected']} steps rejected, mean dt = "
+            f"{format_number(s['dt_mean'], 3)})"
+            if s["adaptive_tol"]
+            else f"dt = {format_number(s['dt'])}"
+        )
         + f", {s['steps']} steps to t* = {format_number(s['t_final'])} (stopped by {s['stop_reason']})",
         "",
         "  angle   t*        quadrant",
     ]
     crossings = s["crossing_times"]
     for k, quadrant in enumerate(s["quadrant_times"]):
-        lines.append(f"  {90 * (k + 1):>4}   {_time(crossings[k] if k < len(crossings) else None):>9}  {_time(quadrant):>9}")
+        lines.append(
+            f"  {90 * (k + 1):>4}   {_time(crossings[k] if k < len(crossings) else None):>9}  {_time(quadrant):>9}"
+        )
     lines.append("")
     for field in SUMMARY:
         if field.label:
-            lines.append(f"  {field.label:<26}{format_number(s[field.name]):<12} {field.unit}")
+            unit = "" if field.unit == "1" else field.unit
+            lines.append(f"  {field.label:<26}{format_number(s[field.name]):<12} {unit}".rstrip())
     lines += [
         "",
         f"  status {s['status']}" + (f": {s['error']}" if s["error"] else ""),

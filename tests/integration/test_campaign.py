@@ -26,9 +26,13 @@ BASE = {
     "stop": {"angle_deg": 180.0},
     "record": {"every": 1.0},
 }
-SMALL = {"name": "small", "description": "six short jobs", "base": BASE,
-         "trials": {"stiff": {}, "soft": {"fibre": {"k_el": 500.0}}},
-         "sweep": {"fibre.Re_p": [0.01, 0.1, 0.3]}}
+SMALL = {
+    "name": "small",
+    "description": "six short jobs",
+    "base": BASE,
+    "trials": {"stiff": {}, "soft": {"fibre": {"k_el": 500.0}}},
+    "sweep": {"fibre.Re_p": [0.01, 0.1, 0.3]},
+}
 
 
 def write_campaign(tmp_path, spec, name="campaign.yaml"):
@@ -100,10 +104,16 @@ def test_dry_run_lists_jobs_and_writes_nothing(tmp_path, capsys):
 
 
 def test_a_diverging_job_is_recorded_and_the_others_succeed(tmp_path, capsys):
-    spec = {**SMALL, "trials": {"fine": {}, "blowup": {"fibre": {"elements": 60, "k_el": 2.0e6, "Re_p": 0.15}}},
-            "sweep": {"fibre.Re_p": [0.15]}}
+    spec = {
+        **SMALL,
+        "trials": {"fine": {}, "blowup": {"fibre": {"elements": 60, "k_el": 2.0e6, "Re_p": 0.15}}},
+        "sweep": {"fibre.Re_p": [0.15]},
+    }
     out = tmp_path / "out"
-    assert main(["campaign", str(write_campaign(tmp_path, spec)), "--out", str(out), "--workers", "2", "--no-progress"]) == 1
+    assert (
+        main(["campaign", str(write_campaign(tmp_path, spec)), "--out", str(out), "--workers", "2", "--no-progress"])
+        == 1
+    )
     df = table(out).set_index("trial")
     assert df.loc["fine", "status"] == "ok"
     assert df.loc["blowup", "status"] == "diverged"
@@ -115,9 +125,23 @@ def test_a_diverging_job_is_recorded_and_the_others_succeed(tmp_path, capsys):
 def dask_cluster(tmp_path):
     """``dask scheduler`` and two ``dask worker`` processes on 127.0.0.1 (no nannies)."""
     scheduler_file = tmp_path / "scheduler.json"
-    procs = [subprocess.Popen([str(BIN / "dask"), "scheduler", "--host", "127.0.0.1", "--port", "0",
-                               "--no-dashboard", "--scheduler-file", str(scheduler_file)],
-                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)]
+    procs = [
+        subprocess.Popen(
+            [
+                str(BIN / "dask"),
+                "scheduler",
+                "--host",
+                "127.0.0.1",
+                "--port",
+                "0",
+                "--no-dashboard",
+                "--scheduler-file",
+                str(scheduler_file),
+            ],
+            stdout=subprocess.DEVNULL,
+            stderr=subprocess.DEVNULL,
+        )
+    ]
     try:
         for _ in range(300):
             if scheduler_file.exists() and scheduler_file.stat().st_size:
@@ -125,9 +149,23 @@ def dask_cluster(tmp_path):
             time.sleep(0.1)
         address = yaml.safe_load(scheduler_file.read_text())["address"]
         for _ in range(2):
-            procs.append(subprocess.Popen([str(BIN / "dask"), "worker", address, "--nthreads", "1", "--no-nanny",
-                                           "--no-dashboard", "--host", "127.0.0.1"],
-                                          stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL))
+            procs.append(
+                subprocess.Popen(
+                    [
+                        str(BIN / "dask"),
+                        "worker",
+                        address,
+                        "--nthreads",
+                        "1",
+                        "--no-nanny",
+                        "--no-dashboard",
+                        "--host",
+                        "127.0.0.1",
+                    ],
+                    stdout=subprocess.DEVNULL,
+                    stderr=subprocess.DEVNULL,
+                )
+            )
         from dask.distributed import Client
 
         with Client(address, timeout="30s") as client:
@@ -147,7 +185,9 @@ def dask_cluster(tmp_path):
 def test_external_scheduler_gives_the_local_table(tmp_path, dask_cluster):
     address, _ = dask_cluster
     path = write_campaign(tmp_path, SMALL)
-    assert main(["campaign", str(path), "--out", str(tmp_path / "remote"), "--scheduler", address, "--no-progress"]) == 0
+    assert (
+        main(["campaign", str(path), "--out", str(tmp_path / "remote"), "--scheduler", address, "--no-progress"]) == 0
+    )
     assert main(["campaign", str(path), "--out", str(tmp_path / "local"), "--workers", "2", "--no-progress"]) == 0
     assert_same_results(table(tmp_path / "remote"), table(tmp_path / "local"))
 
@@ -171,8 +211,19 @@ def cli(*args):
 def test_interrupted_campaign_resumes_without_redoing_jobs(tmp_path, how):
     path = write_campaign(tmp_path, slow_jobs(8))
     out, reference = tmp_path / "out", tmp_path / "reference"
-    args = ["campaign", str(path), "--out", str(out), "--workers", "2", "--no-progress", "--batch-cost", "1",
-            "--max-lanes", "1"]  # one job a task, so that some finish before the interruption
+    args = [
+        "campaign",
+        str(path),
+        "--out",
+        str(out),
+        "--workers",
+        "2",
+        "--no-progress",
+        "--batch-cost",
+        "1",
+        "--max-lanes",
+        "1",
+    ]  # one job a task, so that some finish before the interruption
     proc = subprocess.Popen(cli(*args), stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, start_new_session=True)
     try:
         wait_for_results(out, 2, proc)
@@ -203,8 +254,23 @@ def test_a_killed_worker_is_survived(tmp_path, dask_cluster):
     address, workers = dask_cluster
     path = write_campaign(tmp_path, slow_jobs(6, seconds_each=1.5))
     out = tmp_path / "out"
-    proc = subprocess.Popen(cli("campaign", str(path), "--out", str(out), "--scheduler", address, "--no-progress",
-                                "--batch-cost", "1", "--max-lanes", "1"), stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    proc = subprocess.Popen(
+        cli(
+            "campaign",
+            str(path),
+            "--out",
+            str(out),
+            "--scheduler",
+            address,
+            "--no-progress",
+            "--batch-cost",
+            "1",
+            "--max-lanes",
+            "1",
+        ),
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.PIPE,
+    )
     done_before = wait_for_results(out, 1, proc)
     workers[0].kill()  # mid-job: each worker holds a job while any remain
     assert len(done_before) < 6
@@ -215,9 +281,18 @@ def test_a_killed_worker_is_survived(tmp_path, dask_cluster):
 
 BAD_CAMPAIGNS = [
     # (text, line, key, words)
-    ("name: x\nbase: {fibre: {elements: 10, k_el: 1.0e4, Re_p: 0.1}, integrator: {dt: 1.0e-4}, stop: {t_end: 1}}\ncolour: red\n",
-     3, "colour", "unknown key"),
-    ("base: {fibre: {elements: 10, k_el: 1.0e4, Re_p: 0.1}, integrator: {dt: 1.0e-4}, stop: {t_end: 1}}\n", 1, "name", "missing"),
+    (
+        "name: x\nbase: {fibre: {elements: 10, k_el: 1.0e4, Re_p: 0.1}, integrator: {dt: 1.0e-4}, stop: {t_end: 1}}\ncolour: red\n",
+        3,
+        "colour",
+        "unknown key",
+    ),
+    (
+        "base: {fibre: {elements: 10, k_el: 1.0e4, Re_p: 0.1}, integrator: {dt: 1.0e-4}, stop: {t_end: 1}}\n",
+        1,
+        "name",
+        "missing",
+    ),
     ("name: x\n", 1, "base", "missing"),
     ("name: 'bad name!'\nbase: {}\n", 1, "name", "letters"),
     ("name: x\ndescription: [1]\nbase: {}\n", 2, "description", "text"),
@@ -238,20 +313,41 @@ BAD_CAMPAIGNS = [
 GOOD_BASE = "base:\n  fibre: {elements: 10, k_el: 1.0e4, Re_p: 0.1}\n  integrator: {dt: 1.0e-4}\n  stop: {t_end: 1.0}\n"
 BAD_CAMPAIGNS += [
     ("name: x\n" + GOOD_BASE + "sweep: {fibre.colour: [red]}\n", 6, "sweep.fibre.colour", "unknown key"),
-    ("name: x\n" + GOOD_BASE + "  start: upward\nsweep: {start.tilt_deg: [10]}\n", 7, "sweep.start.tilt_deg", "cannot set"),
-    ("name: x\n" + GOOD_BASE + "trials:\n  a: {fibre: {youngs_modulus: abc}}\n", 7, "trials.a.fibre.youngs_modulus", "valid number"),
+    (
+        "name: x\n" + GOOD_BASE + "  start: upward\nsweep: {start.tilt_deg: [10]}\n",
+        7,
+        "sweep.start.tilt_deg",
+        "cannot set",
+    ),
+    (
+        "name: x\n" + GOOD_BASE + "trials:\n  a: {fibre: {youngs_modulus: abc}}\n",
+        7,
+        "trials.a.fibre.youngs_modulus",
+        "valid number",
+    ),
     ("name: x\n" + GOOD_BASE + "trials:\n  a: {integrator: {dt: -1}}\n", 7, "trials.a.integrator.dt", "greater than 0"),
-    ("name: x\n" + GOOD_BASE.replace("dt: 1.0e-4", "dt: abc") + "trials:\n  a: {}\n", 4, "base.integrator.dt", "valid number"),
+    (
+        "name: x\n" + GOOD_BASE.replace("dt: 1.0e-4", "dt: abc") + "trials:\n  a: {}\n",
+        4,
+        "base.integrator.dt",
+        "valid number",
+    ),
     ("name: x\n" + GOOD_BASE + "trials:\n  a: {}\n  b: {stop: {t_end: 1}}\n", 8, "trials.b", "same scene as a"),
     ("name: x\n" + GOOD_BASE + "sweep: {fibre.k_el: [1.0e3, 0.001e6]}\n", 6, "sweep", "same scene"),
-    ("name: x\n" + GOOD_BASE + "sweep: {fibre.elements: [1]}\n", 6, "sweep.fibre.elements", "greater than or equal to 2"),
+    (
+        "name: x\n" + GOOD_BASE + "sweep: {fibre.elements: [1]}\n",
+        6,
+        "sweep.fibre.elements",
+        "greater than or equal to 2",
+    ),
     ("name: x\nbase: {fibre: {elements: 10}\n", 2, "", "not valid YAML"),
     ("", 1, "", "empty"),
 ]
 
 
-@pytest.mark.parametrize("text,line,key,words", BAD_CAMPAIGNS,
-                         ids=[f"{i}-{k or 'yaml'}" for i, (_, _, k, _) in enumerate(BAD_CAMPAIGNS)])
+@pytest.mark.parametrize(
+    "text,line,key,words", BAD_CAMPAIGNS, ids=[f"{i}-{k or 'yaml'}" for i, (_, _, k, _) in enumerate(BAD_CAMPAIGNS)]
+)
 def test_bad_campaign_files(tmp_path, capsys, text, line, key, words):
     path = tmp_path / "bad.yaml"
     path.write_text(text)
@@ -274,8 +370,10 @@ def test_sweep_forms_expand():
     from fibrerun.campaigns.spec import expand
     from fibrerun.scenes.yamlio import load_yaml_text
 
-    text = ("name: x\n" + GOOD_BASE + "sweep:\n  fibre.k_el: {logspace: [1.0e3, 1.0e5, 3]}\n"
-            "  integrator.dt: {range: [1.0e-4, 3.0e-4, 1.0e-4]}\n")
+    text = (
+        "name: x\n" + GOOD_BASE + "sweep:\n  fibre.k_el: {logspace: [1.0e3, 1.0e5, 3]}\n"
+        "  integrator.dt: {range: [1.0e-4, 3.0e-4, 1.0e-4]}\n"
+    )
     jobs = expand(load_yaml_text(text, "x.yaml")).jobs
     assert len(jobs) == 9
     assert sorted({j.params["fibre.k_el"] for j in jobs}) == pytest.approx([1e3, 1e4, 1e5])
@@ -310,12 +408,36 @@ def test_several_campaigns_share_one_cluster_and_shared_jobs_run_once(tmp_path, 
 
 
 def test_scheme_override_runs_a_campaign_on_another_integrator(tmp_path, capsys):
-    path = write_campaign(tmp_path, {**SMALL, "trials": {"stiff": {}, "printed": {
-        "integrator": {"tridiagonal": "listing"}, "fibre": {"k_el": 2000.0}}, "corrected": {
-        "effects": ["drag", "inertia", "stretching", "bending", "no_slip", "angular_correction"]}}})
+    path = write_campaign(
+        tmp_path,
+        {
+            **SMALL,
+            "trials": {
+                "stiff": {},
+                "printed": {"integrator": {"tridiagonal": "listing"}, "fibre": {"k_el": 2000.0}},
+                "corrected": {"effects": ["drag", "inertia", "stretching", "bending", "no_slip", "angular_correction"]},
+            },
+        },
+    )
     root = tmp_path / "results"
-    assert main(["campaign", str(path), "--results", str(root), "--scheme", "li-bdf2", "--dt", "0.01",
-                 "--workers", "1", "--no-progress"]) == 0
+    assert (
+        main(
+            [
+                "campaign",
+                str(path),
+                "--results",
+                str(root),
+                "--scheme",
+                "li-bdf2",
+                "--dt",
+                "0.01",
+                "--workers",
+                "1",
+                "--no-progress",
+            ]
+        )
+        == 0
+    )
     assert "corrected kept on their own integrator" in capsys.readouterr().err
     df = table(root / "small.li-bdf2").set_index(["trial", "fibre.Re_p"])
     by_trial = {trial: rows for trial, rows in df.groupby(level="trial")}
@@ -329,8 +451,14 @@ def test_scheme_override_runs_a_campaign_on_another_integrator(tmp_path, capsys)
 
 
 def test_a_campaign_of_auto_steps_stores_the_setting_and_the_step_used(tmp_path):
-    path = write_campaign(tmp_path, {"name": "auto", "base": {**BASE, "integrator": {"dt": "auto"}},
-                                     "trials": {"implicit": {"integrator": {"scheme": "li-bdf2"}}, "explicit": {}}})
+    path = write_campaign(
+        tmp_path,
+        {
+            "name": "auto",
+            "base": {**BASE, "integrator": {"dt": "auto"}},
+            "trials": {"implicit": {"integrator": {"scheme": "li-bdf2"}}, "explicit": {}},
+        },
+    )
     assert main(["campaign", str(path), "--results", str(tmp_path / "r"), "--workers", "1", "--no-progress"]) == 0
     df = table(tmp_path / "r" / "auto").set_index("trial")
     assert set(df["integrator.dt"]) == {"auto"} and (df["dt"] > 0).all() and set(df["status"]) == {"ok"}
@@ -368,7 +496,9 @@ def test_a_folder_in_use_is_refused_and_a_stale_lock_is_taken_over(tmp_path, cap
     lock = root / "small" / ".lock"
     lock.write_text(json.dumps({"host": socket.gethostname(), "pid": os.getpid(), "since": "now"}))
     assert main(["campaign", str(path), "--results", str(root), "--workers", "1", "--no-progress"]) == 2
-    assert f"in use by pid {os.getpid()}" in capsys.readouterr().err and not (root / "small" / "results.parquet").exists()
+    assert (
+        f"in use by pid {os.getpid()}" in capsys.readouterr().err and not (root / "small" / "results.parquet").exists()
+    )
     gone = subprocess.run([sys.executable, "-c", "import os; print(os.getpid())"], capture_output=True, text=True)
     lock.write_text(json.dumps({"host": socket.gethostname(), "pid": int(gone.stdout), "since": "then"}))
     assert main(["campaign", str(path), "--results", str(root), "--workers", "1", "--no-progress"]) == 0

@@ -63,8 +63,15 @@ def test_missing_file_and_bad_usage_exit_2(tmp_path, capsys):
 @pytest.mark.filterwarnings("ignore::fibrerun.StabilityWarning")
 def test_divergence_exits_1(tmp_path, capsys):
     path = tmp_path / "blowup.yaml"
-    path.write_text(yaml.safe_dump({"fibre": {"elements": 60, "k_el": 2e6, "Re_p": 0.15},
-                                    "integrator": {"dt": 1e-4}, "stop": {"angle_deg": 360.0}}))
+    path.write_text(
+        yaml.safe_dump(
+            {
+                "fibre": {"elements": 60, "k_el": 2e6, "Re_p": 0.15},
+                "integrator": {"dt": 1e-4},
+                "stop": {"angle_deg": 360.0},
+            }
+        )
+    )
     assert main(["run", str(path), "--json"]) == 1
     out = json.loads(capsys.readouterr().out)
     assert out["status"] == "diverged" and "bond" in out["error"]
@@ -80,6 +87,8 @@ def test_shipped_scenes_are_valid(name):
 def test_console_script(tmp_path):
     exe = shutil.which("fibrerun", path=os.path.dirname(sys.executable))
     assert exe, "the fibrerun console script is installed beside the interpreter"
-    done = subprocess.run([exe, "run", str(short_scene(tmp_path)), "--json"], capture_output=True, text=True, timeout=300)
+    done = subprocess.run(
+        [exe, "run", str(short_scene(tmp_path)), "--json"], capture_output=True, text=True, timeout=300
+    )
     assert done.returncode == 0, done.stderr
     assert json.loads(done.stdout)["status"] == "ok"

@@ -15,9 +15,22 @@ from fibrerun.reports.thesis import CAMPAIGNS, build
 from fibrerun.scenes.yamlio import load_yaml_file
 
 ROOT = Path(__file__).resolve().parents[2]
-EXPECTED = ["fig-3.16.png", "fig-3.17.png", "fig-3.18.png", "fig-3.19.png", "fig-3.20.png", "fig-3.21.png",
-            "fig-3.22.png", "fig-3.23.png", "fig-3.24.png", "fig-3.25.png", "fig-E.26.png", "trial-3c.gif",
-            "work-precision-time.png", "work-precision-steps.png"]
+EXPECTED = [
+    "fig-3.16.png",
+    "fig-3.17.png",
+    "fig-3.18.png",
+    "fig-3.19.png",
+    "fig-3.20.png",
+    "fig-3.21.png",
+    "fig-3.22.png",
+    "fig-3.23.png",
+    "fig-3.24.png",
+    "fig-3.25.png",
+    "fig-E.26.png",
+    "trial-3c.gif",
+    "work-precision-time.png",
+    "work-precision-steps.png",
+]
 
 
 def shrink(node, fast_flow):
@@ -66,10 +79,26 @@ def test_documents_hold_every_table(fixture_report):
     out, files, _ = fixture_report
     md = (out / "thesis.md").read_text()
     html = (out / "thesis.html").read_text()
-    for caption in ("Table 3.6", "Table 3.7", "Table 3.9", "Table 3.10", "Table 3.12", "Table 3.13", "Table E.15",
-                    "the Delta t* rows", "Series 3 periods", "time-step convergence", "Instants the thesis states",
-                    "Series 4", "Sec. 3.4 worked example", "Tilted starts", "Run metadata", "Differences over 1 %",
-                    "What accuracy costs in time", "Observed order of convergence"):
+    for caption in (
+        "Table 3.6",
+        "Table 3.7",
+        "Table 3.9",
+        "Table 3.10",
+        "Table 3.12",
+        "Table 3.13",
+        "Table E.15",
+        "the Delta t* rows",
+        "Series 3 periods",
+        "time-step convergence",
+        "Instants the thesis states",
+        "Series 4",
+        "Sec. 3.4 worked example",
+        "Tilted starts",
+        "Run metadata",
+        "Differences over 1 %",
+        "What accuracy costs in time",
+        "Observed order of convergence",
+    ):
         assert caption in md and caption in html, caption
     assert html.count("data:image/png;base64,") == 13 and "data:image/gif;base64," in html
     assert "figures/fig-3.16.png" in md
@@ -90,18 +119,30 @@ def published_numbers(node):
             yield from published_numbers(value)
 
 
-COMPARED = [("series1", "trial_1a", "t"), ("series1", "trial_1a", "dt_quadrant"), ("series1", "trial_1a", "jeffery_t"),
-            ("series1", "trial_1b", "t"), ("series1", "trial_1b", "dt_quadrant"), ("series2", "trials"),
-            ("series3", "trial_3a_times"), ("series3", "relative_speed", "max_dimensionless"),
-            ("bending_number", "table_3_12"), ("bending_number", "table_3_13")]
+COMPARED = [
+    ("series1", "trial_1a", "t"),
+    ("series1", "trial_1a", "dt_quadrant"),
+    ("series1", "trial_1a", "jeffery_t"),
+    ("series1", "trial_1b", "t"),
+    ("series1", "trial_1b", "dt_quadrant"),
+    ("series2", "trials"),
+    ("series3", "trial_3a_times"),
+    ("series3", "relative_speed", "max_dimensionless"),
+    ("bending_number", "table_3_12"),
+    ("bending_number", "table_3_13"),
+]
 
 
 @pytest.mark.parametrize("path", COMPARED, ids=[".".join(p) for p in COMPARED])
 def test_every_published_number_of_the_compared_tables_stands_in_the_report(fixture_report, path):
     """Each number of these tables in fibrerun/data is printed in the report as the thesis printed it."""
     out, _, _ = fixture_report
-    cells = {c.strip() for line in (out / "thesis.md").read_text().splitlines() if line.startswith("|")
-             for c in line.split("|")}
+    cells = {
+        c.strip()
+        for line in (out / "thesis.md").read_text().splitlines()
+        if line.startswith("|")
+        for c in line.split("|")
+    }
     node = thesis_reference()
     for key in path:
         node = node[key]
@@ -125,11 +166,14 @@ def test_results_of_another_model_version_are_refused(tmp_path, monkeypatch):
 
     from ..conftest import TRIAL_1B, merged
 
-    (tmp_path / "tiny.yaml").write_text(yaml.safe_dump(
-        {"name": "tiny", "base": merged(TRIAL_1B, fibre={"elements": 4}, stop={"t_end": 1.0})}))
+    (tmp_path / "tiny.yaml").write_text(
+        yaml.safe_dump({"name": "tiny", "base": merged(TRIAL_1B, fibre={"elements": 4}, stop={"t_end": 1.0})})
+    )
     results = tmp_path / "results"
-    assert main(["campaign", str(tmp_path / "tiny.yaml"), "--results", str(results), "--workers", "1",
-                 "--no-progress"]) == 0
+    assert (
+        main(["campaign", str(tmp_path / "tiny.yaml"), "--results", str(results), "--workers", "1", "--no-progress"])
+        == 0
+    )
     assert load_results(tmp_path, results, names=("tiny",))["tiny"].rows["base"]["model_version"] == MODEL_VERSION
     monkeypatch.setattr("fibrerun.scenes.resolve.MODEL_VERSION", "999")
     monkeypatch.setattr("fibrerun.reports.thesis.MODEL_VERSION", "999")

@@ -23,21 +23,49 @@ EFFECT_SETS = [
 ]
 
 fibres = st.one_of(
-    st.builds(lambda n, k, re: {"elements": n, "k_el": k, "Re_p": re},
-              st.integers(3, 12), st.floats(50.0, 5e4), st.floats(0.01, 0.5)),
-    st.builds(lambda n, e, wall: {"elements": n, "outer_radius": 1e-4, "wall_ratio": wall, "wall_density": 1500.0,
-                                  "youngs_modulus": e},
-              st.integers(3, 12), st.floats(10.0, 1e4), st.floats(0.0, 0.8)),
-    st.builds(lambda n, ei, t: {"elements": n, "bending_stiffness": ei, "diameter": 4e-5, "wall_thickness": t,
-                                "wall_density": 1500.0},
-              st.integers(3, 12), st.floats(1e-16, 1e-13), st.floats(2e-6, 2e-5)),
+    st.builds(
+        lambda n, k, re: {"elements": n, "k_el": k, "Re_p": re},
+        st.integers(3, 12),
+        st.floats(50.0, 5e4),
+        st.floats(0.01, 0.5),
+    ),
+    st.builds(
+        lambda n, e, wall: {
+            "elements": n,
+            "outer_radius": 1e-4,
+            "wall_ratio": wall,
+            "wall_density": 1500.0,
+            "youngs_modulus": e,
+        },
+        st.integers(3, 12),
+        st.floats(10.0, 1e4),
+        st.floats(0.0, 0.8),
+    ),
+    st.builds(
+        lambda n, ei, t: {
+            "elements": n,
+            "bending_stiffness": ei,
+            "diameter": 4e-5,
+            "wall_thickness": t,
+            "wall_density": 1500.0,
+        },
+        st.integers(3, 12),
+        st.floats(1e-16, 1e-13),
+        st.floats(2e-6, 2e-5),
+    ),
 )
 FLUID = {"viscosity": 1e-3, "density": 1000.0, "shear_rate": 10.0}
 integrators = st.one_of(
-    st.builds(lambda dt, solver: {"scheme": "thesis", "dt": dt, "tridiagonal": solver},
-              st.sampled_from([1e-4, "auto"]), st.sampled_from(["exact", "listing"])),
-    st.builds(lambda scheme, dt: {"scheme": scheme, "dt": dt}, st.sampled_from(["li-euler", "li-bdf2"]),
-              st.sampled_from([0.01, "auto"])),
+    st.builds(
+        lambda dt, solver: {"scheme": "thesis", "dt": dt, "tridiagonal": solver},
+        st.sampled_from([1e-4, "auto"]),
+        st.sampled_from(["exact", "listing"]),
+    ),
+    st.builds(
+        lambda scheme, dt: {"scheme": scheme, "dt": dt},
+        st.sampled_from(["li-euler", "li-bdf2"]),
+        st.sampled_from([0.01, "auto"]),
+    ),
     st.just({"scheme": "li-euler", "adaptive": {"tol": 1e-5}}),
     st.none(),
 )
@@ -46,11 +74,14 @@ integrators = st.one_of(
 @st.composite
 def scenes(draw):
     fibre = draw(fibres)
-    scene = {"fibre": fibre, "effects": draw(st.sampled_from(EFFECT_SETS)),
-             "motion": draw(st.sampled_from(["chain", "chain", "rigid", "auto"])),
-             "start": {"tilt_deg": draw(st.sampled_from([0.0, 30.0, -45.0]))},
-             "stop": draw(st.sampled_from([{"t_end": 0.3}, {"angle_deg": 10.0, "t_end": 0.3}])),
-             "record": draw(st.sampled_from([None, {"every": 0.1}]))}
+    scene = {
+        "fibre": fibre,
+        "effects": draw(st.sampled_from(EFFECT_SETS)),
+        "motion": draw(st.sampled_from(["chain", "chain", "rigid", "auto"])),
+        "start": {"tilt_deg": draw(st.sampled_from([0.0, 30.0, -45.0]))},
+        "stop": draw(st.sampled_from([{"t_end": 0.3}, {"angle_deg": 10.0, "t_end": 0.3}])),
+        "record": draw(st.sampled_from([None, {"every": 0.1}])),
+    }
     if "k_el" not in fibre:
         scene["fluid"] = FLUID
     integrator = draw(integrators)
@@ -90,9 +121,18 @@ def test_every_accepted_scene_gives_a_summary_the_store_reads_back_unchanged(tmp
     json.dumps(summary, allow_nan=False)
     format_summary(summary, "generated")
     store = ResultStore(tmp_path_factory.mktemp("store"))
-    now = dt.datetime.now(dt.timezone.utc).replace(microsecond=0)
-    row = {"campaign": "c", "trial": "t", "job_id": resolved.hash, "params": None, **summary, **provenance(),
-           **scene_row(resolved.scene), "started_at": now, "finished_at": now}
+    now = dt.datetime.now(dt.UTC).replace(microsecond=0)
+    row = {
+        "campaign": "c",
+        "trial": "t",
+        "job_id": resolved.hash,
+        "params": None,
+        **summary,
+        **provenance(),
+        **scene_row(resolved.scene),
+        "started_at": now,
+        "finished_at": now,
+    }
     store.prepare("name: c\n")
     store.write(row, {"campaign": "c"})
     back = store.read().iloc[0].to_dict()

@@ -29,8 +29,18 @@ CASES = {  # name: (fibre, start, effects extra, stop, strain bound)
     "tilted 45 deg": ({"elements": 60, "k_el": 5e5, "Re_p": 0.15}, {"tilt_deg": 45.0}, 360.0, 0.02),
     "tilted 89 deg": ({"elements": 60, "k_el": 5e5, "Re_p": 0.15}, {"tilt_deg": 89.0}, 450.0, 0.02),
     "Re_p 1": ({"elements": 10, "k_el": 1e4, "Re_p": 1.0}, "upward", 360.0, 0.02),
-    "hollow a* 0.9": ({"elements": 60, "k_el": 1e5, "Re_p": 0.15, "wall_ratio": 0.9, "density_ratio": 1.5}, "upward", 360.0, 0.5),
-    "kink factor 0.01": ({"elements": 60, "k_el": 5e5, "Re_p": 0.15, "kinks": [{"at": 0.5, "factor": 0.01}]}, "upward", 360.0, 0.02),
+    "hollow a* 0.9": (
+        {"elements": 60, "k_el": 1e5, "Re_p": 0.15, "wall_ratio": 0.9, "density_ratio": 1.5},
+        "upward",
+        360.0,
+        0.5,
+    ),
+    "kink factor 0.01": (
+        {"elements": 60, "k_el": 5e5, "Re_p": 0.15, "kinks": [{"at": 0.5, "factor": 0.01}]},
+        "upward",
+        360.0,
+        0.02,
+    ),
 }
 
 
@@ -63,14 +73,18 @@ def test_hard_case(name, scheme):
 def test_hard_case_with_the_thesis_scheme(name):
     """Reduced: the thesis scheme at its automatic step over 3 t*, no divergence, strain in bounds."""
     fibre, start, _, bound = CASES[name]
-    s = run_scene(load_scene({"fibre": fibre, "start": start, "integrator": {"dt": "auto"}, "stop": {"t_end": 3.0}})).summary
+    s = run_scene(
+        load_scene({"fibre": fibre, "start": start, "integrator": {"dt": "auto"}, "stop": {"t_end": 3.0}})
+    ).summary
     assert s["status"] == "ok", s["error"]
     assert strain(s) <= bound
 
 
 @pytest.mark.parametrize("scheme", ["li-euler", "li-bdf2"])
 def test_ten_full_periods(scheme):
-    s = run_scene(load_scene(scene({"elements": 10, "k_el": 1e4, "Re_p": 0.1}, "upward", 3600.0, scheme, "auto"))).summary
+    s = run_scene(
+        load_scene(scene({"elements": 10, "k_el": 1e4, "Re_p": 0.1}, "upward", 3600.0, scheme, "auto"))
+    ).summary
     assert s["status"] == "ok"
     turns = s["crossing_times"][3::4]  # t360, t720, ... t3600
     assert len(turns) == 10
@@ -81,11 +95,19 @@ def test_ten_full_periods(scheme):
 @pytest.mark.parametrize("factor", [0.01, 0.99])
 def test_thesis_scheme_across_its_stable_range(factor):
     """The smallest and largest steps within the explicit bound give the same period."""
-    resolved = load_scene({"fibre": {"elements": 10, "k_el": 1e4, "Re_p": 0.1}, "integrator": {"dt": 1e-5},
-                           "stop": {"angle_deg": 360.0}})
+    resolved = load_scene(
+        {"fibre": {"elements": 10, "k_el": 1e4, "Re_p": 0.1}, "integrator": {"dt": 1e-5}, "stop": {"angle_deg": 360.0}}
+    )
     dt = factor * resolved.stable_dt
-    s = run_scene(load_scene({"fibre": {"elements": 10, "k_el": 1e4, "Re_p": 0.1}, "integrator": {"dt": dt},
-                              "stop": {"angle_deg": 360.0}})).summary
+    s = run_scene(
+        load_scene(
+            {
+                "fibre": {"elements": 10, "k_el": 1e4, "Re_p": 0.1},
+                "integrator": {"dt": dt},
+                "stop": {"angle_deg": 360.0},
+            }
+        )
+    ).summary
     assert s["status"] == "ok"
     assert s["TG"] == pytest.approx(45.53, rel=2e-3)
 
@@ -102,18 +124,32 @@ def test_implicit_schemes_across_their_auto_range(scheme):
 
 @pytest.mark.filterwarnings("ignore::fibrerun.StabilityWarning")
 @settings(max_examples=30, deadline=None, suppress_health_check=[HealthCheck.too_slow])
-@given(n=st.integers(3, 40), log_k=st.floats(1.5, 6.5), re_p=st.floats(0.001, 1.0), tilt=st.floats(-89, 89),
-       scheme=st.sampled_from(["li-euler", "li-bdf2", "thesis"]), log_dt=st.floats(-3.0, -1.0),
-       bonds=st.sampled_from(["stretching", "inextensible"]), inertia=st.booleans(), wall=st.floats(0.0, 0.95))
-def test_generated_scenes_finish_or_stop_with_an_instability(n, log_k, re_p, tilt, scheme, log_dt, bonds, inertia, wall):
+@given(
+    n=st.integers(3, 40),
+    log_k=st.floats(1.5, 6.5),
+    re_p=st.floats(0.001, 1.0),
+    tilt=st.floats(-89, 89),
+    scheme=st.sampled_from(["li-euler", "li-bdf2", "thesis"]),
+    log_dt=st.floats(-3.0, -1.0),
+    bonds=st.sampled_from(["stretching", "inextensible"]),
+    inertia=st.booleans(),
+    wall=st.floats(0.0, 0.95),
+)
+def test_generated_scenes_finish_or_stop_with_an_instability(
+    n, log_k, re_p, tilt, scheme, log_dt, bonds, inertia, wall
+):
     """Within the documented ranges, a run never returns NaN silently."""
     if scheme == "thesis":
         bonds, inertia = "stretching", True
     effects = ["drag", bonds, "bending", "no_slip"] + (["inertia"] if inertia else [])
     dt = 10.0**log_dt if scheme != "thesis" else min(10.0**log_dt, 3e-3)
-    scene_ = {"fibre": {"elements": n, "k_el": 10.0**log_k, "Re_p": re_p, "wall_ratio": wall, "density_ratio": 1.5},
-              "start": {"tilt_deg": tilt}, "effects": effects, "integrator": {"scheme": scheme, "dt": dt},
-              "stop": {"t_end": 2.0}}
+    scene_ = {
+        "fibre": {"elements": n, "k_el": 10.0**log_k, "Re_p": re_p, "wall_ratio": wall, "density_ratio": 1.5},
+        "start": {"tilt_deg": tilt},
+        "effects": effects,
+        "integrator": {"scheme": scheme, "dt": dt},
+        "stop": {"t_end": 2.0},
+    }
     result = run_scene(load_scene(scene_))
     s = result.summary
     assert s["status"] in ("ok", "diverged")

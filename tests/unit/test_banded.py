@@ -27,8 +27,13 @@ def to_band(a, kl, ku):
 
 
 @settings(max_examples=80, deadline=None)
-@given(n=st.integers(1, 60), kl=st.integers(0, 7), ku=st.integers(0, 7), seed=st.integers(0, 2**32 - 1),
-       saddle=st.sampled_from([0, 4, 5]))
+@given(
+    n=st.integers(1, 60),
+    kl=st.integers(0, 7),
+    ku=st.integers(0, 7),
+    seed=st.integers(0, 2**32 - 1),
+    saddle=st.sampled_from([0, 4, 5]),
+)
 def test_matches_dense_solve(n, kl, ku, seed, saddle):
     rng = np.random.default_rng(seed)
     a = random_band(rng, n, kl, ku, saddle)

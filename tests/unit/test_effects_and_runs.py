@@ -19,8 +19,9 @@ ALL = ["drag", "inertia", "stretching", "bending", "no_slip", "angular_correctio
 
 def one_step(effects, seed=0, n=8):
     """Advance a bent, moving, stretched chain by one step with the given effects."""
-    resolved = load_scene(merged(TRIAL_1B, fibre={"elements": n}, effects=effects, stop={"t_end": 1.0},
-                                 integrator={"dt": 1e-3}))
+    resolved = load_scene(
+        merged(TRIAL_1B, fibre={"elements": n}, effects=effects, stop={"t_end": 1.0}, integrator={"dt": 1e-3})
+    )
     rng = np.random.default_rng(seed)
     stepper = Stepper(resolved)
     state = stepper.state
@@ -86,8 +87,13 @@ def test_angular_correction_changes_only_the_rotation():
 
 def test_runs_are_bit_for_bit_reproducible_and_type_stable():
     # integers where floats are meant: still one compiled signature
-    scene = merged(TRIAL_1B, fibre={"elements": 12, "youngs_modulus": 50, "wall_density": 1000}, stop={"t_end": 2},
-                   record={"every": 0.5}, integrator={"dt": 1e-4})
+    scene = merged(
+        TRIAL_1B,
+        fibre={"elements": 12, "youngs_modulus": 50, "wall_density": 1000},
+        stop={"t_end": 2},
+        record={"every": 0.5},
+        integrator={"dt": 1e-4},
+    )
     first, second = run_scene(load_scene(scene)), run_scene(load_scene(scene))
     np.testing.assert_array_equal(first.final_state, second.final_state)
     np.testing.assert_array_equal(first.trajectory.x, second.trajectory.x)
@@ -96,8 +102,11 @@ def test_runs_are_bit_for_bit_reproducible_and_type_stable():
 
 def test_a_blow_up_is_a_recorded_divergence():
     """Trial 3(a)'s stiffness at 33 times its stable step: warned of, then the spring mode explodes."""
-    scene = {"fibre": {"elements": 60, "k_el": 2e6, "Re_p": 0.15}, "integrator": {"dt": 1e-4},
-             "stop": {"angle_deg": 360.0}}
+    scene = {
+        "fibre": {"elements": 60, "k_el": 2e6, "Re_p": 0.15},
+        "integrator": {"dt": 1e-4},
+        "stop": {"angle_deg": 360.0},
+    }
     with pytest.warns(StabilityWarning, match="above the thesis scheme's stable step"):
         result = run_scene(load_scene(scene))
     s = result.summary
@@ -118,21 +127,31 @@ def test_stop_at_a_time_and_at_an_angle_that_is_not_a_quadrant():
 
 @pytest.mark.parametrize("tilt", [10.0, 45.0, 89.0])
 def test_tilted_starts_cross_absolute_angles(tilt):
-    s = run_scene(load_scene(merged(TRIAL_1B, start={"tilt_deg": tilt}, integrator={"dt": 1e-4},
-                                    stop={"angle_deg": 360.0}))).summary
+    s = run_scene(
+        load_scene(merged(TRIAL_1B, start={"tilt_deg": tilt}, integrator={"dt": 1e-4}, stop={"angle_deg": 360.0}))
+    ).summary
     assert s["status"] == "ok"
     assert s["t360"] - s["t180"] == pytest.approx(22.76, rel=5e-3)  # half a period, whatever the start
 
 
 @pytest.mark.filterwarnings("ignore::fibrerun.StabilityWarning")  # dt up to 3x the bound, on purpose
 @settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.too_slow])
-@given(n=st.integers(3, 24), log_k=st.floats(2.0, 5.0), re_p=st.floats(0.005, 1.0), tilt=st.floats(-80, 80),
-       dt_factor=st.floats(0.05, 3.0))
+@given(
+    n=st.integers(3, 24),
+    log_k=st.floats(2.0, 5.0),
+    re_p=st.floats(0.005, 1.0),
+    tilt=st.floats(-80, 80),
+    dt_factor=st.floats(0.05, 3.0),
+)
 def test_random_scenes_finish_or_diverge_never_silent_nan(n, log_k, re_p, tilt, dt_factor):
     k_el = 10.0**log_k
     dt = dt_factor * 6.0 / k_el  # up to three times past the spring stability bound
-    scene = {"fibre": {"elements": n, "k_el": k_el, "Re_p": re_p}, "start": {"tilt_deg": tilt},
-             "integrator": {"dt": min(dt, 0.01)}, "stop": {"t_end": 3.0}}
+    scene = {
+        "fibre": {"elements": n, "k_el": k_el, "Re_p": re_p},
+        "start": {"tilt_deg": tilt},
+        "integrator": {"dt": min(dt, 0.01)},
+        "stop": {"t_end": 3.0},
+    }
     result = run_scene(load_scene(scene))
     s = result.summary
     assert s["status"] in ("ok", "diverged")

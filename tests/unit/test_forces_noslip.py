@@ -79,8 +79,23 @@ def test_explicit_update_matches_numpy_and_springs_sum_to_zero(n, seed, drag):
     dt = 1e-3
     uu, vv, ww = u.copy(), v.copy(), w.copy()
     u0, v0, w0 = (np.zeros(n) for _ in range(3))
-    explicit_velocity_update(y, uu, vv, ww, u0, v0, w0, *sides(fx), *sides(fy), *sides(tb), 6 * np.pi, 8 * np.pi,
-                             np.full(n, dt / C_TR), np.full(n, dt / C_ROT), drag)
+    explicit_velocity_update(
+        y,
+        uu,
+        vv,
+        ww,
+        u0,
+        v0,
+        w0,
+        *sides(fx),
+        *sides(fy),
+        *sides(tb),
+        6 * np.pi,
+        8 * np.pi,
+        np.full(n, dt / C_TR),
+        np.full(n, dt / C_ROT),
+        drag,
+    )
     spring_x = -np.diff(fx)
     spring_y = -np.diff(fy)
     hydro = drag * np.stack([-6 * np.pi * (u - y), -6 * np.pi * v, -8 * np.pi * (w + 0.5)])
@@ -97,9 +112,21 @@ def assemble(u, v, w, nx, ny):
     """The App. D system of one fibre from the kernel: sub, diag, sup (= sub shifted), rhs."""
     n = u.size
     sub, diag, rhs = np.zeros(n), np.zeros(n - 1), np.zeros(n - 1)
-    noslip_system(*pair(u), *pair(v), *pair(w), nx[:n - 1], nx[1:n], ny[:n - 1], ny[1:n], np.full(n - 1, 1 / C_TR),
-                  np.full(n - 1, 1 / C_ROT), sub[:n - 1], diag, rhs)
-    return sub[:n - 1], diag, sub[1:], rhs
+    noslip_system(
+        *pair(u),
+        *pair(v),
+        *pair(w),
+        nx[: n - 1],
+        nx[1:n],
+        ny[: n - 1],
+        ny[1:n],
+        np.full(n - 1, 1 / C_TR),
+        np.full(n - 1, 1 / C_ROT),
+        sub[: n - 1],
+        diag,
+        rhs,
+    )
+    return sub[: n - 1], diag, sub[1:], rhs
 
 
 def solve_noslip(x, y, u, v, w):
@@ -131,8 +158,9 @@ def test_noslip_matrix_is_app_d_and_symmetric_to_the_last_bit(n, seed):
     np.testing.assert_array_equal(sup[:-1], (ny[k + 1] * ny[k] + nx[k] * nx[k + 1])[:-1] * (1 / C_TR) - 1 / C_ROT)
     np.testing.assert_array_equal(sub[1:], (ny[k - 1] * ny[k] + nx[k] * nx[k - 1])[1:] * (1 / C_TR) - 1 / C_ROT)
     np.testing.assert_allclose(diag, -2 * (nx[k] ** 2 + ny[k] ** 2) / C_TR - 2 / C_ROT, rtol=1e-14)
-    np.testing.assert_allclose(rhs, -((u[k] - u[k - 1]) * ny[k] - nx[k] * (v[k] - v[k - 1]) + (w[k] + w[k - 1])),
-                               rtol=1e-12, atol=1e-13)
+    np.testing.assert_allclose(
+        rhs, -((u[k] - u[k - 1]) * ny[k] - nx[k] * (v[k] - v[k - 1]) + (w[k] + w[k - 1])), rtol=1e-12, atol=1e-13
+    )
 
 
 @settings(max_examples=60, deadline=None)
@@ -182,7 +210,20 @@ def test_kernels_agree_with_py_func():
     for fn in (explicit_velocity_update, explicit_velocity_update.py_func):
         uu, vv, ww = u.copy(), v.copy(), w.copy()
         ones = padded(np.ones(6))
-        fn(y, uu, vv, ww, *(np.zeros(7) for _ in range(3)), *sides(ones), *sides(ones), *sides(ones), 18.8, 25.1,
-           np.full(7, 1e-3), np.full(7, 2e-3), True)
+        fn(
+            y,
+            uu,
+            vv,
+            ww,
+            *(np.zeros(7) for _ in range(3)),
+            *sides(ones),
+            *sides(ones),
+            *sides(ones),
+            18.8,
+            25.1,
+            np.full(7, 1e-3),
+            np.full(7, 2e-3),
+            True,
+        )
         out.append(np.concatenate([uu, vv, ww]))
     np.testing.assert_array_equal(*out)

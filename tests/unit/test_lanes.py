@@ -7,8 +7,8 @@ from hypothesis import strategies as st
 
 from fibrerun import load_scene, run_scene
 from fibrerun.campaigns.execute import lane_groups, spread
-from fibrerun.kernels.tridiagonal import solve_exact, solve_listing
 from fibrerun.kernels.layout import LANE_BLOCK
+from fibrerun.kernels.tridiagonal import solve_exact, solve_listing
 from fibrerun.simulation import MAX_LANES, batch_key, lane_blocks, run_scenes
 from fibrerun.simulation.batching import BLOCK_MIN
 from fibrerun.simulation.schemes import ThesisLanes, ThesisScheme
@@ -53,8 +53,15 @@ def test_a_batch_gives_each_fibre_its_lone_run_bit_for_bit(monkeypatch):
 
 
 def test_the_angular_correction_and_listing_solver_batch_too():
-    scenes = [merged(SHORT, effects=[*SHORT["effects"], "angular_correction"], integrator={"tridiagonal": "listing"},
-                     fibre={"youngs_modulus": k}) for k in (100.0, 200.0, 400.0)]
+    scenes = [
+        merged(
+            SHORT,
+            effects=[*SHORT["effects"], "angular_correction"],
+            integrator={"tridiagonal": "listing"},
+            fibre={"youngs_modulus": k},
+        )
+        for k in (100.0, 200.0, 400.0)
+    ]
     batched = run_scenes([load_scene(s) for s in scenes])
     for s, b in zip(scenes, batched):
         same_result(run_scene(load_scene(s)), b)
@@ -70,8 +77,13 @@ def test_a_diverging_fibre_leaves_its_batch_alone():
 
 
 def test_incompatible_scenes_run_apart_in_order():
-    scenes = [SHORT, merged(SHORT, fibre={"elements": 12}), merged(SHORT, integrator={"scheme": "li-bdf2", "dt": 0.01}),
-              DIFFERENT[1], DIFFERENT[2]]
+    scenes = [
+        SHORT,
+        merged(SHORT, fibre={"elements": 12}),
+        merged(SHORT, integrator={"scheme": "li-bdf2", "dt": 0.01}),
+        DIFFERENT[1],
+        DIFFERENT[2],
+    ]
     results = run_scenes([load_scene(s) for s in scenes])
     assert [r.summary["lanes"] for r in results] == [3, 1, 1, 3, 3]
     assert [r.summary["N"] for r in results] == [10, 12, 10, 10, 10]
@@ -79,7 +91,7 @@ def test_incompatible_scenes_run_apart_in_order():
 
 
 def test_too_few_fibres_for_a_block_run_alone():
-    results = run_scenes([load_scene(s) for s in DIFFERENT[:BLOCK_MIN - 1]])
+    results = run_scenes([load_scene(s) for s in DIFFERENT[: BLOCK_MIN - 1]])
     assert [r.summary["lanes"] for r in results] == [1] * (BLOCK_MIN - 1)
 
 
@@ -147,7 +159,12 @@ def test_every_distinct_kernel_gets_warmed():
     trio_of_12 = [job(merged(s, fibre={"elements": 12})) for s in DIFFERENT[:3]]
     representatives = kernel_representatives([[fixed], [adaptive], [lone], pair, trio, trio_of_12])
     assert sorted((batched, scene["fibre"]["elements"]) for scene, batched in representatives) == [
-        (False, 10), (False, 10), (False, 10), (True, 10), (True, 12)]
+        (False, 10),
+        (False, 10),
+        (False, 10),
+        (True, 10),
+        (True, 12),
+    ]
     # with blocks of at most 2 the pair gets one too, and the trios run as a block and a single
     narrow = kernel_representatives([[lone], pair, trio], max_lanes=2)
     assert sorted(batched for _, batched in narrow) == [False, True]

@@ -11,14 +11,19 @@ import fibrerun
 PACKAGE = Path(fibrerun.__file__).parent
 
 LAYERS = {
-    "version": 0, "_jit": 0, "io": 0, "physics": 0,
+    "version": 0,
+    "_jit": 0,
+    "io": 0,
+    "physics": 0,
     "kernels": 1,
     "scenes": 2,
     "simulation": 3,
     "observables": 4,
     "campaigns": 5,
     "reports": 6,
-    "cli": 7, "__init__": 7, "__main__": 7,
+    "cli": 7,
+    "__init__": 7,
+    "__main__": 7,
 }
 
 
@@ -47,8 +52,11 @@ def test_imports_point_only_downwards(path):
     relative = path.relative_to(PACKAGE).with_suffix("")
     own = relative.parts[0]
     assert own in LAYERS, f"{relative}: a module in no layer"
-    upward = [f"line {line}: {name}" for line, name in _imports(path)
-              if name != "fibrerun" and LAYERS[_layer_of(name)] > LAYERS[own]]
+    upward = [
+        f"line {line}: {name}"
+        for line, name in _imports(path)
+        if name != "fibrerun" and LAYERS[_layer_of(name)] > LAYERS[own]
+    ]
     assert not upward, f"{relative} ({own}) imports from above: {upward}"
 
 

@@ -66,8 +66,9 @@ def test_alpha_follows_a_clockwise_turn_continuously():
     for phi in np.arange(0.5, 721.0, 0.5):
         x, y = straight(phi, n)
         theta = np.full(n, -math.radians(phi))  # rolling without slip
-        correction_torques(x[:-1], x[1:], y[:-1], y[1:], theta[:-1], theta[1:], alpha[1:n], npi[1:n], tg[1:n],
-                           np.ones(n - 1), math.pi)
+        correction_torques(
+            x[:-1], x[1:], y[:-1], y[1:], theta[:-1], theta[1:], alpha[1:n], npi[1:n], tg[1:n], np.ones(n - 1), math.pi
+        )
         np.testing.assert_allclose(alpha[1:n], -math.radians(phi), atol=1e-9)
         np.testing.assert_allclose(tg[1:n], 0.0, atol=1e-8)  # no torque when Eq. 2.25 holds
     assert np.all(npi[1:n] == 4)  # two turns = four passages through the vertical

@@ -6,12 +6,25 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from fibrerun.physics import Jeffery
-from fibrerun.physics import bending_number_342, bending_number_343
-from fibrerun.physics import Groups, element_constants, groups_from_physical
+from fibrerun.physics import (
+    Groups,
+    Jeffery,
+    bending_number_342,
+    bending_number_343,
+    element_constants,
+    groups_from_physical,
+)
 
-SERIES1 = dict(elements=10, outer_radius=1e-4, wall_ratio=0.0, wall_density=1000.0, youngs_modulus=100.0,
-               viscosity=1e-3, fluid_density=1000.0, shear_rate=10.0)
+SERIES1 = dict(
+    elements=10,
+    outer_radius=1e-4,
+    wall_ratio=0.0,
+    wall_density=1000.0,
+    youngs_modulus=100.0,
+    viscosity=1e-3,
+    fluid_density=1000.0,
+    shear_rate=10.0,
+)
 
 
 def test_series1_groups():
@@ -20,8 +33,10 @@ def test_series1_groups():
     assert element_constants(g).k_b == pytest.approx(3927, rel=1e-3)  # "k_b of 3930" (Sec. 3.2.1)
 
 
-@pytest.mark.parametrize("k_el,k_b,k_s", [(2e6, 7.85e5, 3.14e6), (1e6, 3.93e5, 1.57e6), (5e5, 1.96e5, 7.85e5),
-                                          (1e5, 3.93e4, 1.57e5), (1e4, 3.93e3, 1.57e4)])
+@pytest.mark.parametrize(
+    "k_el,k_b,k_s",
+    [(2e6, 7.85e5, 3.14e6), (1e6, 3.93e5, 1.57e6), (5e5, 1.96e5, 7.85e5), (1e5, 3.93e4, 1.57e5), (1e4, 3.93e3, 1.57e4)],
+)
 def test_table_3_9_constants(k_el, k_b, k_s):
     c = element_constants(Groups(elements=60, k_el=k_el, Re_p=0.15))
     assert c.k_b == pytest.approx(k_b, rel=3e-3) and c.k_s == pytest.approx(k_s, rel=3e-3)
@@ -38,8 +53,16 @@ def test_sphere_against_cylinder_ratios_of_sec_3_2_1():
 @given(a=st.floats(0.0, 0.95), s_fw=st.floats(0.01, 10.0), radius=st.floats(1e-6, 1e-3), g=st.floats(1.0, 1e4))
 def test_dimensional_and_dimensionless_forms_agree_with_appendix_a(a, s_fw, radius, g):
     eta, rho_f, e = 1e-3, 1000.0, 500.0
-    groups = groups_from_physical(elements=12, outer_radius=radius, wall_ratio=a, wall_density=s_fw * rho_f,
-                                  youngs_modulus=e, viscosity=eta, fluid_density=rho_f, shear_rate=g)
+    groups = groups_from_physical(
+        elements=12,
+        outer_radius=radius,
+        wall_ratio=a,
+        wall_density=s_fw * rho_f,
+        youngs_modulus=e,
+        viscosity=eta,
+        fluid_density=rho_f,
+        shear_rate=g,
+    )
     c = element_constants(groups)
     # Appendix A directly, in SI units
     m_fw = 2 * math.pi * radius**3 * (1 - a**2) * s_fw * rho_f
@@ -57,9 +80,23 @@ def test_listing_wall_mass_slip_changes_only_c_rot():
     assert slip.C_tr == right.C_tr and slip.C_rot == pytest.approx(right.C_rot / 10.0)
 
 
-TABLE_3_12 = [(50, 6.25e-3, 3.11e-3), (100, 1.25e-2, 6.23e-3), (200, 2.50e-2, 1.25e-2), (500, 6.25e-2, 3.11e-2),
-              (1000, 0.125, 6.23e-2), (2000, 0.250, 0.125), (4000, 0.500, 0.250), (10000, 1.25, 0.623)]
-TABLE_3_13 = [(1e4, 5.79e-3, 1.17e-3), (1e5, 5.79e-2, 1.17e-2), (5e5, 0.289, 5.86e-2), (1e6, 0.579, 0.117), (2e6, 1.16, 0.234)]
+TABLE_3_12 = [
+    (50, 6.25e-3, 3.11e-3),
+    (100, 1.25e-2, 6.23e-3),
+    (200, 2.50e-2, 1.25e-2),
+    (500, 6.25e-2, 3.11e-2),
+    (1000, 0.125, 6.23e-2),
+    (2000, 0.250, 0.125),
+    (4000, 0.500, 0.250),
+    (10000, 1.25, 0.623),
+]
+TABLE_3_13 = [
+    (1e4, 5.79e-3, 1.17e-3),
+    (1e5, 5.79e-2, 1.17e-2),
+    (5e5, 0.289, 5.86e-2),
+    (1e6, 0.579, 0.117),
+    (2e6, 1.16, 0.234),
+]
 
 
 @pytest.mark.parametrize("n,row", [(10, r) for r in TABLE_3_12] + [(60, r) for r in TABLE_3_13])

@@ -54,9 +54,24 @@ BAD = [
     (edit("  inertia: sphere", "  inertia: sphere\n  colour: red"), 8, "fibre.colour", "unknown key"),
     (edit("start: centred", "start: sideways"), 12, "start", "upward, centred"),
     (edit("start: centred", "start: {tilt_deg: 400}"), 12, "start.tilt_deg", "less than or equal to 180"),
-    (edit("effects: [drag, inertia, stretching, bending, no_slip]", "effects: [drag, inertia, wind]"), 13, "effects.2", "'drag'"),
-    (edit("effects: [drag, inertia, stretching, bending, no_slip]", "effects: [drag, inertia, drag]"), 13, "effects", "twice"),
-    (edit("effects: [drag, inertia, stretching, bending, no_slip]", "effects: [drag, stretching]"), 13, "effects", "inertia"),
+    (
+        edit("effects: [drag, inertia, stretching, bending, no_slip]", "effects: [drag, inertia, wind]"),
+        13,
+        "effects.2",
+        "'drag'",
+    ),
+    (
+        edit("effects: [drag, inertia, stretching, bending, no_slip]", "effects: [drag, inertia, drag]"),
+        13,
+        "effects",
+        "twice",
+    ),
+    (
+        edit("effects: [drag, inertia, stretching, bending, no_slip]", "effects: [drag, stretching]"),
+        13,
+        "effects",
+        "inertia",
+    ),
     (edit("dt: 1.0e-5", "dt: 0.0"), 14, "integrator.dt", "greater than 0"),
     (edit("dt: 1.0e-5", "dt: -1e-5"), 14, "integrator.dt", "greater than 0"),
     (edit("scheme: thesis", "scheme: magic"), 14, "integrator.scheme", "'thesis'"),
@@ -64,15 +79,45 @@ BAD = [
     (edit("stop: {angle_deg: 360}", "stop: {}"), 15, "stop.angle_deg", "give angle_deg, t_end"),
     (edit("stop: {angle_deg: 360}", "stop: {angle_deg: 360, when: later}"), 15, "stop.when", "unknown key"),
     (edit("record: {every: 0.1}", "record: {every: 0}"), 16, "record.every", "greater than 0"),
-    (edit("  inertia: sphere", "  inertia: sphere\n  kinks: [{at: 0.02, factor: 0.2}]"), 8, "fibre.kinks.0.at", "no bond"),
-    (edit("  inertia: sphere", "  inertia: sphere\n  kinks: [{at: 1.5, factor: 0.2}]"), 8, "fibre.kinks.0.at", "less than 1"),
-    (edit("  inertia: sphere", "  inertia: sphere\n  kinks: [{at: 0.5, factor: -1}]"), 8, "fibre.kinks.0.factor", "greater than 0"),
+    (
+        edit("  inertia: sphere", "  inertia: sphere\n  kinks: [{at: 0.02, factor: 0.2}]"),
+        8,
+        "fibre.kinks.0.at",
+        "no bond",
+    ),
+    (
+        edit("  inertia: sphere", "  inertia: sphere\n  kinks: [{at: 1.5, factor: 0.2}]"),
+        8,
+        "fibre.kinks.0.at",
+        "less than 1",
+    ),
+    (
+        edit("  inertia: sphere", "  inertia: sphere\n  kinks: [{at: 0.5, factor: -1}]"),
+        8,
+        "fibre.kinks.0.factor",
+        "greater than 0",
+    ),
     (edit("  elements: 10", "  elements: 10\n  elements: 12"), 3, "fibre.elements", "duplicate key (first at line 2)"),
-    (edit("  outer_radius: 1.0e-4", "  outer_radius: 1.0e-4\n  k_el: 1.0e4"), 4, "fibre.k_el", "two forms, dimensional (outer_radius, youngs_modulus) and groups (k_el)"),
+    (
+        edit("  outer_radius: 1.0e-4", "  outer_radius: 1.0e-4\n  k_el: 1.0e4"),
+        4,
+        "fibre.k_el",
+        "two forms, dimensional (outer_radius, youngs_modulus) and groups (k_el)",
+    ),
     (edit("  youngs_modulus: 100.0\n", ""), 1, "fibre.youngs_modulus", "missing"),
     (GOOD.split("fluid:")[0] + "start: centred\nintegrator: {dt: 1.0e-5}\nstop: {t_end: 1}\n", 1, "fluid", "missing"),
-    (edit("fluid:", "fluid:\n  temperature: 20"), 9, "fluid.temperature", "unknown key (allowed: viscosity, density, shear_rate)"),
-    (edit("integrator: {scheme: thesis, dt: 1.0e-5, tridiagonal: exact}", "integrator: {scheme: thesis}"), 14, "integrator.dt", "give dt (a number or auto) or adaptive"),
+    (
+        edit("fluid:", "fluid:\n  temperature: 20"),
+        9,
+        "fluid.temperature",
+        "unknown key (allowed: viscosity, density, shear_rate)",
+    ),
+    (
+        edit("integrator: {scheme: thesis, dt: 1.0e-5, tridiagonal: exact}", "integrator: {scheme: thesis}"),
+        14,
+        "integrator.dt",
+        "give dt (a number or auto) or adaptive",
+    ),
     (GOOD + "wind: strong\n", 17, "wind", "unknown key"),
     (edit("fibre:", "fibre: [1, 2]\nold:"), 1, "fibre", "valid dictionary"),
     (edit("record: {every: 0.1}", "record: {every: 0.1"), 16, "", "not valid YAML"),
@@ -103,7 +148,9 @@ def test_unreadable_file(tmp_path):
 
 def test_good_scene_and_canonical_hash(tmp_path):
     a = load_scene(write(tmp_path, GOOD))
-    b = load_scene(write(tmp_path, GOOD.replace("dt: 1.0e-5", "dt: 0.00001").replace("elements: 10", "elements: 10 "), "b.yaml"))
+    b = load_scene(
+        write(tmp_path, GOOD.replace("dt: 1.0e-5", "dt: 0.00001").replace("elements: 10", "elements: 10 "), "b.yaml")
+    )
     assert a.hash == b.hash
     c = load_scene(write(tmp_path, GOOD.replace("dt: 1.0e-5", "dt: 2.0e-5"), "c.yaml"))
     assert c.hash != a.hash
@@ -112,8 +159,11 @@ def test_good_scene_and_canonical_hash(tmp_path):
 
 def test_defaults_written_out_are_the_same_job(tmp_path):
     a = load_scene(write(tmp_path, GOOD))
-    explicit = GOOD.replace("record: {every: 0.1}", "record: {every: 0.1}\nmotion: chain\nguard: {max_abs_strain: 4.0}\n"
-                            "listing: {wall_mass_density: wall, pi: exact}")
+    explicit = GOOD.replace(
+        "record: {every: 0.1}",
+        "record: {every: 0.1}\nmotion: chain\nguard: {max_abs_strain: 4.0}\n"
+        "listing: {wall_mass_density: wall, pi: exact}",
+    )
     assert load_scene(write(tmp_path, explicit, "explicit.yaml")).hash == a.hash
 
 
@@ -123,20 +173,26 @@ def test_yaml_1_2_floats_are_numbers():
 
 def test_dimensional_and_dimensionless_scenes_resolve_alike(tmp_path):
     dimensional = load_scene(write(tmp_path, GOOD))
-    groups = edit(
-        "  outer_radius: 1.0e-4\n  wall_ratio: 0.0\n  wall_density: 1000.0\n  youngs_modulus: 100.0\n",
-        "  k_el: 1.0e4\n  Re_p: 0.1\n",
-    ).split("fluid:")[0] + GOOD.split("shear_rate: 10.0\n")[1]
+    groups = (
+        edit(
+            "  outer_radius: 1.0e-4\n  wall_ratio: 0.0\n  wall_density: 1000.0\n  youngs_modulus: 100.0\n",
+            "  k_el: 1.0e4\n  Re_p: 0.1\n",
+        ).split("fluid:")[0]
+        + GOOD.split("shear_rate: 10.0\n")[1]
+    )
     dimensionless = load_scene(write(tmp_path, groups, "g.yaml"))
     for key, value in dimensional.describe().items():
         assert dimensionless.describe()[key] == pytest.approx(value, rel=1e-12), key
 
 
 def test_hollow_fibre_groups_need_density_ratio(tmp_path):
-    text = GOOD.split("fluid:")[0].replace(
-        "  outer_radius: 1.0e-4\n  wall_ratio: 0.0\n  wall_density: 1000.0\n  youngs_modulus: 100.0\n",
-        "  k_el: 1.0e4\n  Re_p: 0.1\n  wall_ratio: 0.5\n",
-    ) + GOOD.split("shear_rate: 10.0\n")[1]
+    text = (
+        GOOD.split("fluid:")[0].replace(
+            "  outer_radius: 1.0e-4\n  wall_ratio: 0.0\n  wall_density: 1000.0\n  youngs_modulus: 100.0\n",
+            "  k_el: 1.0e4\n  Re_p: 0.1\n  wall_ratio: 0.5\n",
+        )
+        + GOOD.split("shear_rate: 10.0\n")[1]
+    )
     with pytest.raises(SceneError, match="density_ratio"):
         load_scene(write(tmp_path, text))
 
@@ -152,13 +208,21 @@ def test_kinks_map_to_bonds():
 
 
 scalars = st.one_of(st.none(), st.booleans(), st.integers(-5, 5), st.floats(allow_nan=True), st.text(max_size=4))
-values = st.recursive(scalars, lambda inner: st.lists(inner, max_size=3) | st.dictionaries(st.text(max_size=6), inner, max_size=3), max_leaves=8)
+values = st.recursive(
+    scalars,
+    lambda inner: st.lists(inner, max_size=3) | st.dictionaries(st.text(max_size=6), inner, max_size=3),
+    max_leaves=8,
+)
 
 
 @settings(max_examples=300, deadline=None)
-@given(key=st.sampled_from(["fibre", "fluid", "start", "effects", "integrator", "stop", "record", "guard", "listing", "x"]),
-       sub=st.sampled_from(["elements", "dt", "every", "angle_deg", "viscosity", "inertia", "tilt_deg", None]),
-       value=values)
+@given(
+    key=st.sampled_from(
+        ["fibre", "fluid", "start", "effects", "integrator", "stop", "record", "guard", "listing", "x"]
+    ),
+    sub=st.sampled_from(["elements", "dt", "every", "angle_deg", "viscosity", "inertia", "tilt_deg", None]),
+    value=values,
+)
 def test_any_mangled_scene_is_accepted_or_a_scene_error(key, sub, value):
     data = yaml.safe_load(GOOD)
     if sub is not None and isinstance(data.get(key), dict):

@@ -22,8 +22,13 @@ from ..conftest import TRIAL_1B, merged
 
 @pytest.mark.parametrize("n,k_el,dt", [(4, 1e4, 2e-5), (10, 1e4, 2e-5), (20, 1e5, 2e-5)])
 def test_stiff_chain_period_is_jefferys(n, k_el, dt):
-    scene = {"fibre": {"elements": n, "k_el": k_el, "Re_p": 0.005}, "start": "centred",
-             "integrator": {"dt": dt}, "stop": {"angle_deg": 360.0}, "record": {"every": 0.05}}
+    scene = {
+        "fibre": {"elements": n, "k_el": k_el, "Re_p": 0.005},
+        "start": "centred",
+        "integrator": {"dt": dt},
+        "stop": {"angle_deg": 360.0},
+        "record": {"every": 0.05},
+    }
     result = run_scene(load_scene(scene))
     jeffery = Jeffery(chain_axis_ratio(n))
     assert result.summary["TG"] == pytest.approx(jeffery.period, rel=2e-3)
@@ -42,8 +47,13 @@ def test_chain_axis_ratio_reproduces_the_rigid_periods():
 
 def test_fibre_at_rest_is_carried_by_the_fluid():
     """C_tr xc'' = 6 pi (yc - xc'), yc fixed: xc = yc (t - tau (1 - exp(-t/tau))), tau = C_tr / 6 pi."""
-    scene = merged(TRIAL_1B, start="upward", fibre={"inertia": "cylinder", "wall_density": 5000.0},
-                   stop={"t_end": 3.0}, record={"every": 0.01})
+    scene = merged(
+        TRIAL_1B,
+        start="upward",
+        fibre={"inertia": "cylinder", "wall_density": 5000.0},
+        stop={"t_end": 3.0},
+        record={"every": 0.01},
+    )
     result = run_scene(load_scene(scene))
     tau = result.summary["C_tr"] / (6.0 * math.pi)
     t = result.trajectory.t
@@ -57,6 +67,16 @@ def test_fibre_at_rest_is_carried_by_the_fluid():
 
 def test_stiffer_means_slower_tumbling():
     """Fig. 3.22 / Table 3.12: TG falls as k_el falls."""
-    periods = [run_scene(load_scene({"fibre": {"elements": 10, "k_el": k, "Re_p": 0.1}, "integrator": {"dt": 1e-4},
-                                     "stop": {"angle_deg": 360.0}})).summary["TG"] for k in (1e4, 500, 100)]
+    periods = [
+        run_scene(
+            load_scene(
+                {
+                    "fibre": {"elements": 10, "k_el": k, "Re_p": 0.1},
+                    "integrator": {"dt": 1e-4},
+                    "stop": {"angle_deg": 360.0},
+                }
+            )
+        ).summary["TG"]
+        for k in (1e4, 500, 100)
+    ]
     assert periods[0] > periods[1] > periods[2]

@@ -8,8 +8,8 @@ import pytest
 
 from fibrerun import StabilityWarning, load_scene, run_scene
 from fibrerun.kernels.geometry import bond_frames
-from fibrerun.kernels.noslip import noslip_residual
 from fibrerun.kernels.layout import U, V, W, X, Y
+from fibrerun.kernels.noslip import noslip_residual
 from fibrerun.physics import Jeffery, chain_axis_ratio
 from fibrerun.simulation import Stepper
 
@@ -17,8 +17,12 @@ from ..conftest import SCENES, TRIAL_1B, merged
 
 
 def scene(n=10, k_el=1e4, re_p=0.1, scheme="li-bdf2", dt=0.01, effects=None, stop=None, **extra):
-    out = {"fibre": {"elements": n, "k_el": k_el, "Re_p": re_p}, "start": "upward",
-           "integrator": {"scheme": scheme, "dt": dt}, "stop": stop or {"angle_deg": 360.0}}
+    out = {
+        "fibre": {"elements": n, "k_el": k_el, "Re_p": re_p},
+        "start": "upward",
+        "integrator": {"scheme": scheme, "dt": dt},
+        "stop": stop or {"angle_deg": 360.0},
+    }
     out.update(extra)
     if effects:
         out["effects"] = effects
@@ -55,8 +59,9 @@ def test_overdamped_rigid_chain_is_jefferys(n, k_el, dt):
     r_e = sqrt((N^2 + 1)/2). k_el is high enough that bond compliance is below the
     tolerance, dt small enough that a stiff bond's rotation within a step (which a
     linearly implicit step sees only to first order) is too."""
-    s = run_scene(load_scene(scene(n=n, k_el=k_el, dt=dt, effects=["drag", "stretching", "bending", "no_slip"],
-                                   start="centred"))).summary
+    s = run_scene(
+        load_scene(scene(n=n, k_el=k_el, dt=dt, effects=["drag", "stretching", "bending", "no_slip"], start="centred"))
+    ).summary
     assert s["TG"] == pytest.approx(Jeffery(chain_axis_ratio(n)).period, rel=2e-4)
     assert s["t90"] == pytest.approx(Jeffery(chain_axis_ratio(n)).period / 4, rel=1e-3)  # no start-up without inertia
 
@@ -114,8 +119,18 @@ def test_adaptive_steps_meet_their_tolerance():
     reference = run_scene(load_scene(scene(n=60, k_el=1e4, re_p=0.15, dt=0.0025))).summary["TG"]
     errors, steps = [], []
     for tol in (1e-4, 1e-5, 1e-6):
-        s = run_scene(load_scene(scene(n=60, k_el=1e4, re_p=0.15, scheme="li-euler", dt=None,
-                                       integrator={"scheme": "li-euler", "adaptive": {"tol": tol}}))).summary
+        s = run_scene(
+            load_scene(
+                scene(
+                    n=60,
+                    k_el=1e4,
+                    re_p=0.15,
+                    scheme="li-euler",
+                    dt=None,
+                    integrator={"scheme": "li-euler", "adaptive": {"tol": tol}},
+                )
+            )
+        ).summary
         assert s["status"] == "ok" and s["dt"] is None and s["adaptive_tol"] == tol
         errors.append(abs(s["TG"] / reference - 1.0))
         steps.append(s["steps"])

@@ -32,8 +32,9 @@ def listing_binary(tmp_path_factory):
 
 
 def listing_crossings(exe, **keys):
-    out = subprocess.run([str(exe), *(f"{k}={v}" for k, v in keys.items())], capture_output=True, text=True,
-                         check=True, timeout=300).stdout
+    out = subprocess.run(
+        [str(exe), *(f"{k}={v}" for k, v in keys.items())], capture_output=True, text=True, check=True, timeout=300
+    ).stdout
     return {int(a): float(t) for a, t in re.findall(r"^t(\d+)=\s+([-0-9.]+)\s*$", out, re.M)}
 
 
@@ -43,11 +44,32 @@ CASES = {
         {"start": "centred"},
     ),
     "hollow-cylinder-kinked-corrected": (
-        dict(init="upward", inertia="cylinder", corr=1, thomas="listing", radrat=0.6, rhofw=1500, kel=2000,
-             kink=3, kinkfac=0.3, delta=5e-5, n=8),
-        {"start": "upward", "fibre": {"elements": 8, "inertia": "cylinder", "wall_ratio": 0.6, "wall_density": 1500.0,
-                                      "youngs_modulus": 20.0, "kinks": [{"at": 3 / 8, "factor": 0.3}]},
-         "effects": TRIAL_1B["effects"] + ["angular_correction"], "integrator": {"tridiagonal": "listing"}},
+        dict(
+            init="upward",
+            inertia="cylinder",
+            corr=1,
+            thomas="listing",
+            radrat=0.6,
+            rhofw=1500,
+            kel=2000,
+            kink=3,
+            kinkfac=0.3,
+            delta=5e-5,
+            n=8,
+        ),
+        {
+            "start": "upward",
+            "fibre": {
+                "elements": 8,
+                "inertia": "cylinder",
+                "wall_ratio": 0.6,
+                "wall_density": 1500.0,
+                "youngs_modulus": 20.0,
+                "kinks": [{"at": 3 / 8, "factor": 0.3}],
+            },
+            "effects": TRIAL_1B["effects"] + ["angular_correction"],
+            "integrator": {"tridiagonal": "listing"},
+        },
     ),
 }
 

@@ -9,8 +9,13 @@ from fibrerun.scenes.resolve import RIGID_B_343
 
 
 def scene(motion, n=10, k_el=1e4, re_p=0.1, **extra):
-    out = {"fibre": {"elements": n, "k_el": k_el, "Re_p": re_p}, "motion": motion, "start": "upward",
-           "integrator": {"scheme": "li-bdf2", "dt": 0.0005}, "stop": {"angle_deg": 360.0}}
+    out = {
+        "fibre": {"elements": n, "k_el": k_el, "Re_p": re_p},
+        "motion": motion,
+        "start": "upward",
+        "integrator": {"scheme": "li-bdf2", "dt": 0.0005},
+        "stop": {"angle_deg": 360.0},
+    }
     out.update(extra)
     return out
 
@@ -40,14 +45,17 @@ def test_trial_3a_rigid():
     assert s["TG"] == pytest.approx(266.70, rel=2e-4)  # the chain's period at k_el = 2e6 (its speed: bench_effects.py)
 
 
-@pytest.mark.parametrize("k_el,n,kinks,effects,expected", [
-    (1e4, 10, [], None, "rigid"),            # B = 0.62
-    (500.0, 10, [], None, "chain"),          # B = 0.031
-    (2e6, 60, [], None, "rigid"),            # B = 0.234
-    (5e5, 60, [], None, "chain"),            # B = 0.059
-    (2e6, 60, [{"at": 0.5, "factor": 0.2}], None, "chain"),
-    (1e4, 10, [], ["drag", "inertia", "stretching", "bending", "no_slip", "angular_correction"], "chain"),
-])
+@pytest.mark.parametrize(
+    "k_el,n,kinks,effects,expected",
+    [
+        (1e4, 10, [], None, "rigid"),  # B = 0.62
+        (500.0, 10, [], None, "chain"),  # B = 0.031
+        (2e6, 60, [], None, "rigid"),  # B = 0.234
+        (5e5, 60, [], None, "chain"),  # B = 0.059
+        (2e6, 60, [{"at": 0.5, "factor": 0.2}], None, "chain"),
+        (1e4, 10, [], ["drag", "inertia", "stretching", "bending", "no_slip", "angular_correction"], "chain"),
+    ],
+)
 def test_auto_motion(k_el, n, kinks, effects, expected):
     extra = {"effects": effects, "integrator": {"scheme": "thesis", "dt": 1e-5}} if effects else {}
     data = scene("auto", n=n, k_el=k_el, **extra)
@@ -66,5 +74,10 @@ def test_auto_motion(k_el, n, kinks, effects, expected):
 
 def test_rigid_with_angular_correction_is_refused():
     with pytest.raises(SceneError, match="no angular correction"):
-        load_scene(scene("rigid", effects=["drag", "inertia", "stretching", "bending", "no_slip", "angular_correction"],
-                         integrator={"scheme": "thesis", "dt": 1e-5}))
+        load_scene(
+            scene(
+                "rigid",
+                effects=["drag", "inertia", "stretching", "bending", "no_slip", "angular_correction"],
+                integrator={"scheme": "thesis", "dt": 1e-5},
+            )
+        )

@@ -41,8 +41,9 @@ def test_trial_1a_needs_the_listing_solver():
     s = run_scene(load_scene(SCENES / "trial-1a.yaml")).summary
     assert s["t360"] == pytest.approx(THESIS["series1"]["trial_1a"]["t"][360], rel=5e-3)
     assert_matches_listing(s, "trial_1a_listing")
-    exact = run_scene(load_scene(merged(load_scene(SCENES / "trial-1a.yaml").scene.model_dump(),
-                                        integrator={"tridiagonal": "exact"}))).summary
+    exact = run_scene(
+        load_scene(merged(load_scene(SCENES / "trial-1a.yaml").scene.model_dump(), integrator={"tridiagonal": "exact"}))
+    ).summary
     assert exact["t360"] == pytest.approx(46.89, abs=0.01)  # the exact solve misses 47.4 by 1.1 %
 
 
@@ -61,9 +62,14 @@ def test_trial_1c_translates_with_the_fluid_and_lags_as_published():
 
 def test_listing_reproduction_of_trial_2c():
     """With every listing option on, fibrerun reproduces the reconstruction and Table E.15's 2(c)."""
-    scene = merged(TRIAL_1B, start="upward", fibre={"inertia": "cylinder"},
-                   effects=TRIAL_1B["effects"] + ["angular_correction"],
-                   integrator={"tridiagonal": "listing"}, listing={"wall_mass_density": "fluid", "pi": "listing"})
+    scene = merged(
+        TRIAL_1B,
+        start="upward",
+        fibre={"inertia": "cylinder"},
+        effects=TRIAL_1B["effects"] + ["angular_correction"],
+        integrator={"tridiagonal": "listing"},
+        listing={"wall_mass_density": "fluid", "pi": "listing"},
+    )
     s = run_scene(load_scene(scene)).summary
     assert_matches_listing(s, "trial_2c_listing_defaults")
     for angle, published in THESIS["series2"]["trials"]["2c"]["t"].items():
@@ -71,9 +77,12 @@ def test_listing_reproduction_of_trial_2c():
 
 
 def test_kinked_flexible_fibre_matches_the_listing():
-    scene = merged(TRIAL_1B, start="upward", fibre={"elements": 12, "inertia": "cylinder", "youngs_modulus": 5.0,
-                                                    "kinks": [{"at": 4 / 12, "factor": 0.2}]},
-                   integrator={"dt": 1e-4})
+    scene = merged(
+        TRIAL_1B,
+        start="upward",
+        fibre={"elements": 12, "inertia": "cylinder", "youngs_modulus": 5.0, "kinks": [{"at": 4 / 12, "factor": 0.2}]},
+        integrator={"dt": 1e-4},
+    )
     assert_matches_listing(run_scene(load_scene(scene)).summary, "kinked_flexible_n12", tol=5e-4)
 
 
@@ -85,8 +94,11 @@ def test_trial_3e_matches_the_listing_and_the_eye_estimate():
 
 def test_trial_3a_first_quarter():
     """The reduced, real subset of Trial 3(a) that the default run affords (3.3e7 steps)."""
-    s = run_scene(load_scene(merged(load_scene(SCENES / "trial-3a.yaml").scene.model_dump(),
-                                    stop={"angle_deg": 90.0}, record=None))).summary
+    s = run_scene(
+        load_scene(
+            merged(load_scene(SCENES / "trial-3a.yaml").scene.model_dump(), stop={"angle_deg": 90.0}, record=None)
+        )
+    ).summary
     assert s["t90"] == pytest.approx(THESIS["series3"]["trial_3a_times"]["t"][90], rel=2e-3)
     assert_matches_listing(s, "trial_3a_to_90")
 

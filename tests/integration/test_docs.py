@@ -1,0 +1,40 @@
+"""The documentation: the tutorial's examples run and print what the page says, and the
+reference pages, generated from the code, name every key there is."""
+
+import doctest
+import runpy
+from pathlib import Path
+
+from fibrerun.campaigns.store import FIELDS
+from fibrerun.physics.effects import NAMES
+from fibrerun.scenes.schema import Scene
+
+DOCS = Path(__file__).parents[2] / "docs"
+
+
+def test_the_tutorial_runs_as_written():
+    result = doctest.testfile(
+        str(DOCS / "tutorial.md"),
+        module_relative=False,
+        report=True,
+        optionflags=doctest.ELLIPSIS | doctest.NORMALIZE_WHITESPACE,
+    )
+    assert result.attempted > 20 and result.failed == 0
+
+
+def _keys(model):
+    for name, info in model.model_fields.items():
+        yield name
+        annotation = info.annotation
+        for candidate in (annotation, *getattr(annotation, "__args__", ())):
+            if isinstance(candidate, type) and hasattr(candidate, "model_fields"):
+                yield from _keys(candidate)
+
+
+def test_the_generated_reference_names_every_key(tmp_path):
+    runpy.run_path(str(DOCS / "gen_reference.py"), run_name="gen")["main"](tmp_path)
+    scene, effects, summary = ((tmp_path / f"{page}.md").read_text() for page in ("scene", "effects", "summary"))
+    assert all(f"`{key}`" in scene for key in _keys(Scene))
+    assert all(f"| {name} |" in effects for name in NAMES)
+    assert all(f"`{field.name}`" in summary for field in FIELDS)
+    assert "`bending_stiffness`" in scene and "`coarseness`" in scene  # the pulp form is documented
