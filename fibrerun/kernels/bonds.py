@@ -34,11 +34,22 @@ def bending_torque(kb, theta_before, theta_after):
 
 
 @inlined_kernel
-def element_drag(u, v, w, y, drag_t, drag_r):
-    """Stokes drag and torque on an element in the Couette flow U = y (Eqs. 2.20, 2.21), with
-    ``drag_t = 6 pi``, ``drag_r = 8 pi``: ``(-6 pi (u - y), -6 pi v, -8 pi (w + 1/2))``. Linear:
-    its derivatives are the coefficients themselves."""
-    return -drag_t * (u - y), -drag_t * v, -drag_r * (w + 0.5)
+def fluid_at(x, y, linear, g):
+    """The fluid's velocity and spin at (x, y): the thesis's U = y (spin -1/2), or with
+    ``linear`` the flow ``g = (g_xx, g_xy, g_yx, g_yy, spin)`` (``fibrerun.physics.flows``)."""
+    if linear:
+        return g[0] * x + g[1] * y, g[2] * x + g[3] * y, g[4]
+    return y, 0.0, -0.5
+
+
+@inlined_kernel
+def element_drag(u, v, w, uf, vf, wf, drag_t, drag_r):
+    """Stokes drag and torque on an element in a fluid moving at (uf, vf) and spinning at wf
+    at its centre (Eqs. 2.20, 2.21), with ``drag_t = 6 pi``, ``drag_r = 8 pi``:
+    ``(-6 pi (u - uf), -6 pi (v - vf), -8 pi (w - wf))``; in the thesis's flow
+    ``(-6 pi (u - y), -6 pi v, -8 pi (w + 1/2))`` to the last bit. Linear: its derivatives
+    are the coefficients themselves."""
+    return -drag_t * (u - uf), -drag_t * (v - vf), -drag_r * (w - wf)
 
 
 @inlined_kernel

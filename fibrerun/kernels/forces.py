@@ -18,7 +18,7 @@ after bond j. The loops are then plain and vectorise, for one fibre or many.
 from __future__ import annotations
 
 from fibrerun._jit import inlined_kernel
-from fibrerun.kernels.bonds import bending_torque, element_drag, spring_force
+from fibrerun.kernels.bonds import bending_torque, element_drag, fluid_at, spring_force
 from fibrerun.kernels.geometry import unit_normal
 
 
@@ -44,14 +44,18 @@ def bond_forces(xl, xr, yl, yr, tl, tr, ks, kb, nx, ny, fx, fy, tb, stretching, 
 
 
 @inlined_kernel
-def explicit_velocity(i, y, u, v, w, u0, v0, w0, fxl, fxr, fyl, fyr, tbl, tbr, drag_t, drag_r, dt_ctr, dt_crot, drag):
+def explicit_velocity(
+    i, x, y, u, v, w, u0, v0, w0, fxl, fxr, fyl, fyr, tbl, tbr, drag_t, drag_r, dt_ctr, dt_crot, drag, linear, g
+):
     """Element i: keep u, v, w in u0, v0, w0, then advance them by one explicit Euler step of
     the accelerations above (Eq. 2.39).
 
     The spring force vectors and bending torques of the bonds before (``*l``) and after
     (``*r``; zero beyond the ends), ``drag_t = 6 pi``, ``drag_r = 8 pi``, ``dt_ctr = dt /
-    C_tr``, ``dt_crot = dt / C_rot``. ``drag`` switches the fluid's force and torque. Uses
-    the positions at the start of the step.
+    C_tr``, ``dt_crot = dt / C_rot``. ``drag`` switches the fluid's force and torque; the
+    fluid is the thesis's U = y, or with ``linear`` the flow ``g = (g_xx, g_xy, g_yx, g_yy,
+    spin)`` at this step (``fibrerun.physics.flows``). Uses the positions at the start of the
+    step.
     """
     u0[i] = u[i]
     v0[i] = v[i]
@@ -60,7 +64,8 @@ def explicit_velocity(i, y, u, v, w, u0, v0, w0, fxl, fxr, fyl, fyr, tbl, tbr, d
     ay = -(fyr[i] - fyl[i])
     aw = tbr[i] - tbl[i]
     if drag:
-        dx, dy, dw = element_drag(u[i], v[i], w[i], y[i], drag_t, drag_r)
+        uf, vf, wf = fluid_at(x[i], y[i], linear, g)
+        dx, dy, dw = element_drag(u[i], v[i], w[i], uf, vf, wf, drag_t, drag_r)
         ax += dx
         ay += dy
         aw += dw
@@ -71,10 +76,10 @@ def explicit_velocity(i, y, u, v, w, u0, v0, w0, fxl, fxr, fyl, fyr, tbl, tbr, d
 
 @inlined_kernel
 def explicit_velocity_update(
-    y, u, v, w, u0, v0, w0, fxl, fxr, fyl, fyr, tbl, tbr, drag_t, drag_r, dt_ctr, dt_crot, drag
+    x, y, u, v, w, u0, v0, w0, fxl, fxr, fyl, fyr, tbl, tbr, drag_t, drag_r, dt_ctr, dt_crot, drag, linear, g
 ):
     """``explicit_velocity`` of every element."""
     for i in range(y.size):
         explicit_velocity(
-            i, y, u, v, w, u0, v0, w0, fxl, fxr, fyl, fyr, tbl, tbr, drag_t, drag_r, dt_ctr, dt_crot, drag
+            i, x, y, u, v, w, u0, v0, w0, fxl, fxr, fyl, fyr, tbl, tbr, drag_t, drag_r, dt_ctr, dt_crot, drag, linear, g
         )

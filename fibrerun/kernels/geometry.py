@@ -88,33 +88,38 @@ def flow_profile(y):
 
 
 @kernel
-def max_relative_speed(y, u, v):
-    """Largest element speed relative to the fluid U = y, V = 0 (Sec. 3.4), in a_o G."""
+def max_relative_speed(x, y, u, v, flow):
+    """Largest element speed relative to the fluid (Sec. 3.4: U = y, V = 0), in a_o G;
+    ``flow = (g_xx, g_xy, g_yx, g_yy, spin)`` (``fibrerun.physics.flows``)."""
+    gxx, gxy, gyx, gyy = flow[0], flow[1], flow[2], flow[3]
     largest = 0.0
     for i in range(y.size):
-        du = u[i] - y[i]
-        s = math.sqrt(du * du + v[i] * v[i])
+        du = u[i] - (gxx * x[i] + gxy * y[i])
+        dv = v[i] - (gyx * x[i] + gyy * y[i])
+        s = math.sqrt(du * du + dv * dv)
         if s > largest:
             largest = s
     return largest
 
 
 @kernel
-def max_tip_edge_slip_x(x, y, u, w):
-    """Largest flow-direction (x) speed of a tip element's outer edge relative to the fluid
-    there, in a_o G: the reading that reproduces Sec. 3.4's 3.84 and 23.6.
+def max_tip_edge_slip_x(x, y, u, w, flow):
+    """Largest x speed of a tip element's outer edge relative to the fluid there, in a_o G:
+    the reading that reproduces Sec. 3.4's 3.84 and 23.6.
 
     The outer edge of tip element k sits one radius beyond its centre along the bond from
     its neighbour, r = (r_x, r_y) unit; it moves at u_k - w_k r_y in x (w counter-clockwise)
-    and the fluid there at y_k + r_y (U = y).
+    and the fluid there at g_xx (x_k + r_x) + g_xy (y_k + r_y) (y_k + r_y in U = y).
     """
     n = x.size
     largest = 0.0
     for k, j in ((0, 1), (n - 1, n - 2)):
         rx = x[k] - x[j]
         ry = y[k] - y[j]
-        ry /= math.sqrt(rx * rx + ry * ry)
-        slip = abs(u[k] - w[k] * ry - (y[k] + ry))
+        length = math.sqrt(rx * rx + ry * ry)
+        rx /= length
+        ry /= length
+        slip = abs(u[k] - w[k] * ry - (flow[0] * (x[k] + rx) + flow[1] * (y[k] + ry)))
         if slip > largest:
             largest = slip
     return largest

@@ -33,8 +33,11 @@ BOND_STRAIN = 2.0
 
 
 @kernel
-def check_and_record(x, y, theta, u, v, w, t, step, max_abs_strain, t_settled, aligned, extremes, failure):
+def check_and_record(x, y, theta, u, v, w, t, step, max_abs_strain, t_settled, aligned, flow, extremes, failure):
     """Update the running extremes; return True (and fill ``failure``) if out of bounds.
+
+    ``flow`` is the fluid's ``(g_xx, g_xy, g_yx, g_yy, spin)`` at t (``stepping.flow_now``),
+    which the relative speeds are measured against.
 
     The relative speeds (of element centres, and in x of the tips' outer edges) count only
     from ``t_settled`` on: a fibre starts at rest in a
@@ -43,7 +46,7 @@ def check_and_record(x, y, theta, u, v, w, t, step, max_abs_strain, t_settled, a
     it measures the tumbles (Fig. 3.23), not the upright start.
     """
     smin, kmin, smax, kmax = bond_strain_extremes(x, y)
-    speed = max_relative_speed(y, u, v)
+    speed = max_relative_speed(x, y, u, v, flow)
     spin = 0.0
     for i in range(w.size):
         spin += abs(w[i]) + abs(theta[i])
@@ -66,7 +69,7 @@ def check_and_record(x, y, theta, u, v, w, t, step, max_abs_strain, t_settled, a
     extremes[DEFLECTION_MAX] = max(extremes[DEFLECTION_MAX], chord_deflection(x, y))
     if t >= t_settled:
         extremes[RELATIVE_SPEED_MAX] = max(extremes[RELATIVE_SPEED_MAX], speed)
-        extremes[TIP_EDGE_SLIP_X_MAX] = max(extremes[TIP_EDGE_SLIP_X_MAX], max_tip_edge_slip_x(x, y, u, w))
+        extremes[TIP_EDGE_SLIP_X_MAX] = max(extremes[TIP_EDGE_SLIP_X_MAX], max_tip_edge_slip_x(x, y, u, w, flow))
     if aligned:
         extremes[PROFILE_MAX] = max(extremes[PROFILE_MAX], flow_profile(y))
     return False

@@ -52,7 +52,7 @@ from fibrerun.kernels.layout import (
     REJECTED,
     STEPS,
 )
-from fibrerun.kernels.stepping import DIVERGED, RUNNING, after_step
+from fibrerun.kernels.stepping import DIVERGED, RUNNING, after_step, flow_now
 
 SINGULAR = 3.0  # failure quantity: the linear system could not be solved
 
@@ -71,9 +71,12 @@ def system_size(elements: int, inextensible: bool) -> int:
 
 
 @functools.cache
-def make_implicit_advance(bdf2: bool, effects, adaptive: bool = False):
+def make_implicit_advance(bdf2: bool, effects, linear_flow: bool, oscillating: bool, adaptive: bool = False):
     """Compile a linearly implicit advance kernel for one combination of ``effects`` (an
-    ``EffectFlags``; all but the angular correction act here). It takes ``(state, history,
+    ``EffectFlags``; all but the angular correction act here) and flow (the thesis's U = y, or
+    with ``linear_flow`` the scene's linear flow ``g``, modulated in time if ``oscillating``,
+    taken at the end of the step: drag ``-6 pi (u - g r)`` with r = r* + hh V enters the
+    matrix as ``6 pi (1 - hh g)`` and the right-hand side as ``6 pi g r*``). It takes ``(state, history,
     ks, kb, alpha, npi, work, system, c, orient, counters, crossing_t, crossing_defl,
     extremes, failure, n_steps, t_stop)`` and returns the codes of ``make_thesis_advance``.
 
@@ -122,8 +125,9 @@ def make_implicit_advance(bdf2: bool, effects, adaptive: bool = False):
         dt_ = c.drag_t if drag else 0.0
         dr_ = c.drag_r if drag else 0.0
 
-        def one_step(h, second_order):
-            """One step of size h in place; False if the system is singular."""
+        def one_step(h, second_order, t_new):
+            """One step of size h, ending at t_new, in place; False if the system is singular."""
+            g = flow_now(c, t_new, oscillating)
             hh = 2.0 * h / 3.0 if second_order else h
             gamma = 1.5 if second_order else 1.0
             mt = gamma * c.c_tr / h if inertia else 0.0
@@ -146,9 +150,15 @@ def make_implicit_advance(bdf2: bool, effects, adaptive: bool = False):
             ab[:, :] = 0.0
             for i in range(n):
                 b = S * i
-                band_add(ab, KL, b, b, mt + dt_)
-                band_add(ab, KL, b, b + 1, -dt_ * hh)
-                band_add(ab, KL, b + 1, b + 1, mt + dt_)
+                if linear_flow:
+                    band_add(ab, KL, b, b, mt + dt_ - dt_ * hh * g[0])
+                    band_add(ab, KL, b, b + 1, -dt_ * hh * g[1])
+                    band_add(ab, KL, b + 1, b, -dt_ * hh * g[2])
+                    band_add(ab, KL, b + 1, b + 1, mt + dt_ - dt_ * hh * g[3])
+                else:
+                    band_add(ab, KL, b, b, mt + dt_)
+                    band_add(ab, KL, b, b + 1, -dt_ * hh)
+                    band_add(ab, KL, b + 1, b + 1, mt + dt_)
                 band_add(ab, KL, b + 2, b + 2, mr + dr_)
                 if inertia:
                     if second_order:
@@ -163,8 +173,13 @@ def make_implicit_advance(bdf2: bool, effects, adaptive: bool = False):
                     rhs[b] = 0.0
                     rhs[b + 1] = 0.0
                     rhs[b + 2] = 0.0
-                rhs[b] += dt_ * ys[i]
-                rhs[b + 2] -= 0.5 * dr_
+                if linear_flow:
+                    rhs[b] += dt_ * (g[0] * xs[i] + g[1] * ys[i])
+                    rhs[b + 1] += dt_ * (g[2] * xs[i] + g[3] * ys[i])
+                    rhs[b + 2] += dr_ * g[4]
+                else:
+                    rhs[b] += dt_ * ys[i]
+                    rhs[b + 2] -= 0.5 * dr_
             for k in range(1, n):
                 a = S * (k - 1)
                 bb = S * k
@@ -237,7 +252,7 @@ def make_implicit_advance(bdf2: bool, effects, adaptive: bool = False):
 
         if not adaptive:
             for _ in range(n_steps):
-                if not one_step(c.dt, bdf2 and counters[HISTORY_STEPS] > 0):
+                if not one_step(c.dt, bdf2 and counters[HISTORY_STEPS] > 0, (counters[STEPS] + 1) * c.dt):
                     return fail_singular((counters[STEPS] + 1) * c.dt)
                 code = after_step(
                     x,
@@ -272,13 +287,13 @@ def make_implicit_advance(bdf2: bool, effects, adaptive: bool = False):
             start[:, :] = state
             alpha0[:] = alpha
             npi0[:] = npi
-            if not one_step(h, False):
+            if not one_step(h, False, t + h):
                 return fail_singular(t + h)
             coarse[:, :] = state
             state[:, :] = start
             alpha[:] = alpha0
             npi[:] = npi0
-            if not (one_step(0.5 * h, False) and one_step(0.5 * h, False)):
+            if not (one_step(0.5 * h, False, t + 0.5 * h) and one_step(0.5 * h, False, t + h)):
                 return fail_singular(t + h)
             err = 0.0
             for i in range(n):

@@ -8,7 +8,11 @@ elements (Eqs. 2.20, 2.21) and the internal forces away, in units of a_o and t* 
     (C_tr S + N C_rot) phi'' = -6 pi S (phi' - cos^2 phi) - 8 pi N (phi' - 1/2),   S = N (N^2 - 1) / 3
 
 Without inertia, phi' = (6 pi S cos^2 phi + 4 pi N) / (6 pi S + 8 pi N): Jeffery's Eq. 1.3
-with r_e = sqrt((N^2 + 1) / 2). The body state (x_c, y_c, phi, u_c, v_c, phi') is 6
+with r_e = sqrt((N^2 + 1) / 2). In a linear flow U = g x (``fibrerun.physics.flows``) the
+centre feels ``-6 pi N (u_c - g x_c)`` and the overdamped body turns as Jeffery's
+``phi' = -Omega + lambda q.E.p`` (E the rate of strain, Omega the fluid's spin,
+q = (cos phi, -sin phi)), with ``lambda = 6 pi S / (6 pi S + 8 pi N) = (N^2 - 1) / (N^2 + 3)``.
+The body state (x_c, y_c, phi, u_c, v_c, phi') is 6
 numbers instead of 6N; the kernel rebuilds the element positions after each step (RK4)
 so that crossings, the guard and the frames are those of the chain model.
 """
@@ -19,13 +23,34 @@ import functools
 import math
 
 from fibrerun._jit import kernel
+from fibrerun.kernels.bonds import fluid_at
 from fibrerun.kernels.layout import PHI, RATE, STEPS, UC, VC, XC, YC
-from fibrerun.kernels.stepping import RUNNING, after_step
+from fibrerun.kernels.stepping import RUNNING, after_step, flow_now
 
 
 @kernel
-def body_rates(b, out, s_sum, n, c_tr, c_rot, drag_t, drag_r, inertia):
-    """Time derivative of the body state ``b`` into ``out``."""
+def body_rates(b, out, s_sum, n, c_tr, c_rot, drag_t, drag_r, inertia, linear, g):
+    """Time derivative of the body state ``b`` into ``out``: in the thesis's U = y, or with
+    ``linear`` in the flow ``g = (g_xx, g_xy, g_yx, g_yy, spin)``, where the drag on the
+    elements sums to a force on the centre ``-6 pi N (u_c - g x_c)`` and a clockwise torque
+    ``6 pi S ((g p).q - phi') - 8 pi N (phi' + spin)``, with p = (sin phi, cos phi) and
+    q = (cos phi, -sin phi) the fibre's axis and its clockwise normal."""
+    if linear:
+        sp, cp = math.sin(b[PHI]), math.cos(b[PHI])
+        stretch = g[0] * sp * cp + g[1] * cp * cp - g[2] * sp * sp - g[3] * sp * cp  # (g p).q
+        uf, vf = g[0] * b[XC] + g[1] * b[YC], g[2] * b[XC] + g[3] * b[YC]
+        if inertia:
+            out[XC], out[YC], out[PHI] = b[UC], b[VC], b[RATE]
+            out[UC] = -drag_t * (b[UC] - uf) / c_tr
+            out[VC] = -drag_t * (b[VC] - vf) / c_tr
+            out[RATE] = (drag_t * s_sum * (stretch - b[RATE]) - drag_r * n * (b[RATE] + g[4])) / (
+                c_tr * s_sum + n * c_rot
+            )
+        else:
+            out[XC], out[YC] = uf, vf
+            out[PHI] = (drag_t * s_sum * stretch - drag_r * n * g[4]) / (drag_t * s_sum + drag_r * n)
+            out[UC] = out[VC] = out[RATE] = 0.0
+        return
     cos_phi = math.cos(b[PHI])
     if inertia:
         out[XC], out[YC], out[PHI] = b[UC], b[VC], b[RATE]
@@ -41,12 +66,16 @@ def body_rates(b, out, s_sum, n, c_tr, c_rot, drag_t, drag_r, inertia):
 
 
 @kernel
-def place_elements(b, x, y, theta, u, v, w, phi0, inertia):
-    """Element positions and velocities of the body state (element 1 at s = -(N-1))."""
+def place_elements(b, x, y, theta, u, v, w, phi0, inertia, linear, g):
+    """Element positions and velocities of the body state (element 1 at s = -(N-1)); an
+    overdamped centre moves with the fluid there."""
     n = x.size
     sp, cp = math.sin(b[PHI]), math.cos(b[PHI])
     rate = b[RATE]
-    uc, vc = (b[UC], b[VC]) if inertia else (b[YC], 0.0)
+    if inertia:
+        uc, vc = b[UC], b[VC]
+    else:
+        uc, vc, _ = fluid_at(b[XC], b[YC], linear, g)
     for i in range(n):
         s = 2.0 * i - (n - 1.0)
         x[i] = b[XC] + s * sp
@@ -58,9 +87,10 @@ def place_elements(b, x, y, theta, u, v, w, phi0, inertia):
 
 
 @functools.cache
-def make_rigid_advance(inertia: bool):
+def make_rigid_advance(inertia: bool, linear_flow: bool, oscillating: bool):
     """RK4 on the body state, same signature and return codes as the chain kernels; the body
-    state lives in ``history[0, :6]`` (the rate ``phi'`` of the overdamped body is recomputed)."""
+    state lives in ``history[0, :6]`` (the rate ``phi'`` of the overdamped body is recomputed).
+    The flow as in ``make_implicit_advance``, at each stage's time."""
 
     @kernel
     def advance(
@@ -90,22 +120,26 @@ def make_rigid_advance(inertia: bool):
         phi0 = history[1, 0]
         h = c.dt
         for _ in range(n_steps):
-            body_rates(b, k1, s_sum, n, c.c_tr, c.c_rot, c.drag_t, c.drag_r, inertia)
+            t0 = counters[STEPS] * h
+            g = flow_now(c, t0, oscillating)
+            body_rates(b, k1, s_sum, n, c.c_tr, c.c_rot, c.drag_t, c.drag_r, inertia, linear_flow, g)
             for j in range(6):
                 tmp[j] = b[j] + 0.5 * h * k1[j]
-            body_rates(tmp, k2, s_sum, n, c.c_tr, c.c_rot, c.drag_t, c.drag_r, inertia)
+            g = flow_now(c, t0 + 0.5 * h, oscillating)
+            body_rates(tmp, k2, s_sum, n, c.c_tr, c.c_rot, c.drag_t, c.drag_r, inertia, linear_flow, g)
             for j in range(6):
                 tmp[j] = b[j] + 0.5 * h * k2[j]
-            body_rates(tmp, k3, s_sum, n, c.c_tr, c.c_rot, c.drag_t, c.drag_r, inertia)
+            body_rates(tmp, k3, s_sum, n, c.c_tr, c.c_rot, c.drag_t, c.drag_r, inertia, linear_flow, g)
             for j in range(6):
                 tmp[j] = b[j] + h * k3[j]
-            body_rates(tmp, k4, s_sum, n, c.c_tr, c.c_rot, c.drag_t, c.drag_r, inertia)
+            g = flow_now(c, t0 + h, oscillating)
+            body_rates(tmp, k4, s_sum, n, c.c_tr, c.c_rot, c.drag_t, c.drag_r, inertia, linear_flow, g)
             for j in range(6):
                 b[j] += h / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j])
             if not inertia:
-                body_rates(b, k1, s_sum, n, c.c_tr, c.c_rot, c.drag_t, c.drag_r, inertia)
+                body_rates(b, k1, s_sum, n, c.c_tr, c.c_rot, c.drag_t, c.drag_r, inertia, linear_flow, g)
                 b[RATE] = k1[PHI]
-            place_elements(b, x, y, theta, u, v, w, phi0, inertia)
+            place_elements(b, x, y, theta, u, v, w, phi0, inertia, linear_flow, g)
             code = after_step(
                 x,
                 y,

@@ -5,6 +5,7 @@ Also the step constants shared by all integrators, and their return codes.
 
 from __future__ import annotations
 
+import math
 from typing import NamedTuple
 
 from fibrerun._jit import inlined_kernel
@@ -38,6 +39,22 @@ class StepConstants(NamedTuple):
     stop_quarters: int  # floor(stop_angle / 90)
     monitor_every: int  # steps between guard checks
     tol: float  # adaptive stepping: local error per step, in fibre lengths
+    gxx: float  # the flow's in-plane gradient, units of G (fibrerun.physics.flows)
+    gxy: float
+    gyx: float
+    gyy: float
+    spin: float  # the fluid's angular velocity about z, counter-clockwise
+    osc_mean: float  # the flow is the gradient times osc_mean + osc_amplitude cos(osc_omega t*)
+    osc_amplitude: float
+    osc_omega: float
+
+
+@inlined_kernel
+def flow_now(c, t, oscillating):
+    """The flow at t* as ``(g_xx, g_xy, g_yx, g_yy, spin)``; steady unless ``oscillating``
+    (a steady flow's constants have mean 1 and amplitude 0, so either gives its bits)."""
+    f = c.osc_mean + c.osc_amplitude * math.cos(c.osc_omega * t) if oscillating else 1.0
+    return c.gxx * f, c.gxy * f, c.gyx * f, c.gyy * f, c.spin * f
 
 
 @inlined_kernel
@@ -59,8 +76,22 @@ def after_step(x, y, theta, u, v, w, t, h, c, orient, counters, crossing_t, cros
     if counters[1] >= c.stop_quarters and unwrapped_orientation(ex, ey, counters[1]) >= c.stop_angle:
         return STOPPED
     if counters[0] % c.monitor_every == 0:
+        flow = flow_now(c, t, True)
         if check_and_record(
-            x, y, theta, u, v, w, t, counters[0], c.max_abs_strain, c.t_settled, counters[1] >= 1, extremes, failure
+            x,
+            y,
+            theta,
+            u,
+            v,
+            w,
+            t,
+            counters[0],
+            c.max_abs_strain,
+            c.t_settled,
+            counters[1] >= 1,
+            flow,
+            extremes,
+            failure,
         ):
             return DIVERGED
     return RUNNING

@@ -88,7 +88,7 @@ from fibrerun.kernels.layout import (
 )
 from fibrerun.kernels.noslip import noslip_row, noslip_system, tangential_impulse
 from fibrerun.kernels.orientation import boundary_direction, track_quarters, unwrapped_orientation
-from fibrerun.kernels.stepping import DIVERGED, RUNNING, STOPPED
+from fibrerun.kernels.stepping import DIVERGED, RUNNING, STOPPED, flow_now
 from fibrerun.kernels.tridiagonal import solve_exact, solve_listing
 
 
@@ -99,10 +99,11 @@ def _arena_row(arena, row, width, n):
 
 
 @functools.cache
-def make_thesis_advance(effects, listing_solver: bool, elements: int = 0):
+def make_thesis_advance(effects, linear_flow: bool, oscillating: bool, listing_solver: bool, elements: int = 0):
     """Compile the thesis-scheme advance kernel for one combination of ``effects`` (an
-    ``EffectFlags``: drag, stretching, bending, no_slip, angular_correction act here): for one
-    fibre of any N (``elements=0``), or for a block of ``LANE_BLOCK`` fibres of ``elements``
+    ``EffectFlags``: drag, stretching, bending, no_slip, angular_correction act here) and flow
+    (the thesis's U = y, or with ``linear_flow`` the scene's linear flow, modulated in time if
+    ``oscillating``; ``fibrerun.physics.flows``): for one fibre of any N (``elements=0``), or for a block of ``LANE_BLOCK`` fibres of ``elements``
     elements each.
 
     ``advance(arena, c, lane, ends, compass, counters, crossing_t, crossing_defl, extremes,
@@ -179,6 +180,8 @@ def make_thesis_advance(effects, listing_solver: bool, elements: int = 0):
         to_monitor = c.monitor_every - step % c.monitor_every
         event = np.zeros(lanes, dtype=np.bool_)
         for _ in range(n_steps):
+            # the flow at the start of the step, which the explicit velocity update takes
+            g = flow_now(c, step * c.dt, oscillating) if linear_flow else (0.0, 1.0, 0.0, 0.0, -0.5)
             if block:
                 # one pass: bond i, then element i (its bonds are done), then the system row of
                 # the bond before it (both its elements are done); the dependences reach back
@@ -188,6 +191,7 @@ def make_thesis_advance(effects, listing_solver: bool, elements: int = 0):
                         bond_force(i, xl, xr, yl, yr, tl, tr, ksb, kbb, nxb, nyb, fxb, fyb, tbb, stretching, bending)
                     explicit_velocity(
                         i,
+                        x,
                         y,
                         u,
                         v,
@@ -206,13 +210,35 @@ def make_thesis_advance(effects, listing_solver: bool, elements: int = 0):
                         dt_ctr,
                         dt_crot,
                         drag,
+                        linear_flow,
+                        g,
                     )
                     if no_slip and i >= lanes:
                         noslip_row(i - lanes, ul, ur, vl, vr, wl, wr, nxp, nxb, nyp, nyb, icb, irb, sub, diag, rhs)
             else:
                 bond_forces(xl, xr, yl, yr, tl, tr, ksb, kbb, nxb, nyb, fxb, fyb, tbb, stretching, bending)
                 explicit_velocity_update(
-                    y, u, v, w, u0, v0, w0, fxl, fxr, fyl, fyr, tbl, tbr, c.drag_t, c.drag_r, dt_ctr, dt_crot, drag
+                    x,
+                    y,
+                    u,
+                    v,
+                    w,
+                    u0,
+                    v0,
+                    w0,
+                    fxl,
+                    fxr,
+                    fyl,
+                    fyr,
+                    tbl,
+                    tbr,
+                    c.drag_t,
+                    c.drag_r,
+                    dt_ctr,
+                    dt_crot,
+                    drag,
+                    linear_flow,
+                    g,
                 )
                 if no_slip:
                     noslip_system(ul, ur, vl, vr, wl, wr, nxp, nxb, nyp, nyb, icb, irb, sub, diag, rhs)
@@ -295,6 +321,7 @@ def make_thesis_advance(effects, listing_solver: bool, elements: int = 0):
                         c.max_abs_strain,
                         lane[b, T_SETTLED],
                         count[1] >= 1,
+                        flow_now(c, t, True),
                         extremes[b],
                         failure[b],
                     ):

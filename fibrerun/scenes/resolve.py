@@ -30,6 +30,7 @@ from fibrerun.physics import (
     relaxation_times,
 )
 from fibrerun.physics.effects import EffectFlags, effect_flags, explicit_bounds
+from fibrerun.physics.flows import PlanarFlow, planar_flow
 from fibrerun.physics.stability import auto_dt, rigid_dt
 from fibrerun.scenes.schema import At, Scene
 from fibrerun.scenes.yamlio import Located, SceneError, load_yaml_file, load_yaml_text
@@ -136,7 +137,8 @@ class Plan:
     integrator the scene names; ``stepper``: the scheme that advances it, ``thesis``,
     ``implicit`` (li-euler, li-bdf2) or ``rigid`` (whatever the integrator, for the rigid
     model); ``effects``: the kernel switches; ``solver``: the no-slip system's, ``exact`` or
-    the printed ``listing`` routine; ``adaptive``: error-controlled steps.
+    the printed ``listing`` routine; ``adaptive``: error-controlled steps; ``flow``: the
+    imposed flow as the kernels take it (its ``kind``: the thesis's shear, steady, oscillating).
     """
 
     motion: str
@@ -146,6 +148,7 @@ class Plan:
     effects: EffectFlags
     solver: str
     adaptive: bool
+    flow: PlanarFlow
 
 
 @dataclass(frozen=True)
@@ -185,6 +188,7 @@ class ResolvedScene:
             effects=effect_flags(self.scene.effects),
             solver=integrator.tridiagonal,
             adaptive=integrator.adaptive is not None and not rigid,
+            flow=planar_flow(self.scene.flow.matrix, self.scene.flow.oscillation),
         )
 
     def _motion(self) -> tuple[str, str]:
@@ -283,6 +287,7 @@ class ResolvedScene:
     def step_constants(self) -> StepConstants:
         c = self.constants
         dt = self.dt
+        flow = self.plan.flow
         stop_angle = self.scene.stop.angle_deg
         stop_angle = math.inf if stop_angle is None else float(stop_angle)
         return StepConstants(
@@ -303,6 +308,14 @@ class ResolvedScene:
             stop_quarters=int(stop_angle // 90.0) if math.isfinite(stop_angle) else np.iinfo(np.int64).max,
             monitor_every=1 if self.plan.adaptive else max(1, round(MONITOR_INTERVAL / dt)),
             tol=self.adaptive_tol or 0.0,
+            gxx=flow.gxx,
+            gxy=flow.gxy,
+            gyx=flow.gyx,
+            gyy=flow.gyy,
+            spin=flow.spin,
+            osc_mean=flow.mean,
+            osc_amplitude=flow.amplitude,
+            osc_omega=flow.omega,
         )
 
     def describe(self) -> dict[str, float | int | str | None]:

@@ -24,6 +24,7 @@ from typing import Annotated, Literal
 from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, model_validator
 
 from fibrerun.physics.effects import BY_NAME, DEFAULT_EFFECTS, NAMES, SCHEMES, scheme_conflict
+from fibrerun.physics.flows import OUT_OF_PLANE, PRESETS, trace
 from fibrerun.physics.pulp import FibreDimensions, PulpError, pulp_fibre_dimensions
 
 Positive = Annotated[float, Field(gt=0.0, allow_inf_nan=False)]
@@ -167,6 +168,75 @@ class Fluid(_Strict):
     shear_rate: Positive
 
 
+class Oscillation(_Strict):
+    """A flow modulated in time: the gradient times ``mean + amplitude cos(2 pi frequency t*)``."""
+
+    amplitude: Finite
+    frequency: Positive
+    mean: Finite = 0.0
+
+
+class Flow(_Strict):
+    """The imposed linear flow U = g x, g in units of the rate G (``fibrerun.physics.flows``).
+
+    ``preset``: ``simple_shear`` (the thesis, U = y; the default), ``planar_extension``,
+    ``uniaxial_extension``, ``rotation``, ``quiescent``; or ``gradient``, the 3x3 matrix
+    ``g_ij = dU_i / dx_j`` (traceless: the fluid is incompressible). In a scene, ``flow:
+    planar_extension`` is the preset. The planar model takes flows that keep the fibre in the
+    x-y plane (g_xz = g_yz = g_zx = g_zy = 0).
+    """
+
+    preset: Literal[tuple(PRESETS)] | None = "simple_shear"  # type: ignore[valid-type]
+    gradient: list[list[Finite]] | None = None
+    oscillation: Oscillation | None = None
+
+    @model_validator(mode="before")
+    @classmethod
+    def _gradient_replaces_preset(cls, data):
+        if isinstance(data, dict) and "gradient" in data and "preset" not in data:
+            return {**data, "preset": None}
+        return data
+
+    @model_validator(mode="after")
+    def _one_linear_flow(self) -> Flow:
+        if (self.preset is None) == (self.gradient is None):
+            raise At("gradient", "give a preset or a gradient, one of them")
+        if self.gradient is not None:
+            g = self.gradient
+            if len(g) != 3 or any(len(row) != 3 for row in g):
+                raise At("gradient", f"the gradient is a 3x3 matrix [[g_xx, g_xy, g_xz], ...], got {g}")
+            scale = max(abs(v) for row in g for v in row)
+            if abs(trace(g)) > 1e-12 * max(scale, 1.0):
+                raise At("gradient", f"the gradient's trace is {trace(g):g}: an incompressible flow has none")
+            out = [f"g_{'xyz'[i]}{'xyz'[j]} = {g[i][j]:g}" for i, j in OUT_OF_PLANE if g[i][j] != 0.0]
+            if out:
+                raise At(
+                    "gradient",
+                    "the planar model keeps the fibre in the x-y plane; "
+                    + ", ".join(out)
+                    + " would turn it out of it (3-D motion is not built yet)",
+                )
+        return self
+
+    @property
+    def text(self) -> str:
+        """The flow in words: its preset or gradient, and its modulation."""
+        base = self.preset or "gradient " + str([[float(v) for v in row] for row in self.matrix])
+        o = self.oscillation
+        return base if o is None else f"{base} x ({o.mean:g} + {o.amplitude:g} cos(2 pi {o.frequency:g} t*))"
+
+    @property
+    def matrix(self) -> tuple[tuple[float, ...], ...]:
+        """The gradient g_ij, units of G."""
+        return PRESETS[self.preset] if self.preset is not None else tuple(map(tuple, self.gradient or ()))
+
+
+def _flow_shorthand(value):
+    if isinstance(value, str):
+        return {"preset": value}
+    return value
+
+
 class Start(_Strict):
     """A straight fibre at rest, tilted clockwise from +y by ``tilt_deg``.
 
@@ -279,7 +349,7 @@ def default_integrator(effects: list[str]) -> dict:
 
 
 class Scene(_Strict):
-    """One simulation: fibre, fluid, start, effects, integrator, stop, what to record.
+    """One simulation: fibre, fluid, flow, start, effects, integrator, stop, what to record.
 
     ``motion``: ``chain`` (the bead-chain model), ``rigid`` (its rigid limit, 6 numbers of
     state, ``fibrerun.kernels.rigid``) or ``auto`` (rigid when the bending number is high
@@ -293,6 +363,7 @@ class Scene(_Strict):
     fibre: Fibre
     motion: Literal["chain", "rigid", "auto"] = "chain"
     fluid: Fluid | None = None
+    flow: Annotated[Flow, BeforeValidator(_flow_shorthand)] = Flow()
     start: Annotated[Start, BeforeValidator(_start_shorthand)] = Start()
     effects: list[Literal[EFFECTS]] = list(DEFAULT_EFFECTS)  # type: ignore[valid-type]
     integrator: Integrator

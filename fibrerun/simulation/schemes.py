@@ -54,6 +54,7 @@ from fibrerun.kernels.orientation import boundary_direction
 from fibrerun.kernels.rigid import make_rigid_advance
 from fibrerun.kernels.stepping import STOPPED, StepConstants
 from fibrerun.kernels.thesis import make_thesis_advance
+from fibrerun.physics.flows import FLOW_KINDS, LINEAR, OSCILLATING, SHEAR
 from fibrerun.scenes.resolve import ResolvedScene
 from fibrerun.simulation.summary import KernelOutcome
 
@@ -164,6 +165,15 @@ class Scheme:
             with hot_loop_vectorisation(*self.vectorisation(key)):
                 self.advance(kernel, self.allocate([resolved], LANE_BLOCK if batched else 1), 0, 0.0)
         return kernel
+
+
+def _flow_switches(plan) -> tuple[bool, bool]:
+    """The kernels' flow switches: a linear flow other than the thesis's U = y, and whether it oscillates."""
+    return plan.flow.kind != SHEAR, plan.flow.kind == OSCILLATING
+
+
+def _flow_text(linear: bool, oscillating: bool) -> str:
+    return FLOW_KINDS[OSCILLATING if oscillating else (LINEAR if linear else SHEAR)]
 
 
 def _effects_text(effects) -> str:
@@ -289,16 +299,23 @@ class ThesisScheme(Scheme):
 
     def kernel_key(self, resolved: ResolvedScene, batched: bool = False) -> tuple:
         plan = resolved.plan
-        return (self.name, plan.effects, plan.solver == "listing", resolved.elements if batched else 0)
+        return (
+            self.name,
+            plan.effects,
+            *_flow_switches(plan),
+            plan.solver == "listing",
+            resolved.elements if batched else 0,
+        )
 
     def make(self, key: tuple):
         return make_thesis_advance(*key[1:])
 
     def describe(self, key: tuple) -> str:
-        _, effects, listing, elements = key
+        _, effects, linear, oscillating, listing, elements = key
         return (
             f"thesis scheme, {f'a block of {LANE_BLOCK} fibres of N = {elements}' if elements else 'one fibre'}, "
-            f"{'printed' if listing else 'exact'} tridiagonal solve; {_effects_text(effects)}"
+            f"{'printed' if listing else 'exact'} tridiagonal solve, {_flow_text(linear, oscillating)}; "
+            f"{_effects_text(effects)}"
         )
 
     def vectorisation(self, key: tuple) -> tuple[int, int | None]:
@@ -306,7 +323,7 @@ class ThesisScheme(Scheme):
         (batch at N = 60: 4.8 -> 4.1 ns per element-step against 4 doubles), loops kept as
         loops, except with the angular correction, whose bond loop calls ``atan`` lane by lane
         and runs faster at the common width (10.4 against 12.7)."""
-        effects, block = key[1], key[3] > 0
+        effects, block = key[1], key[-1] > 0
         if not block:
             return HOT_LOOP_VECTOR_WIDTH, None
         return (HOT_LOOP_VECTOR_WIDTH if effects.angular_correction else LANE_BLOCK), LANE_BLOCK - 1
@@ -419,14 +436,17 @@ class ImplicitScheme(_OneFibreScheme):
 
     def kernel_key(self, resolved: ResolvedScene, batched: bool = False) -> tuple:
         plan = resolved.plan
-        return (self.name, plan.scheme == "li-bdf2", plan.effects, plan.adaptive)
+        return (self.name, plan.scheme == "li-bdf2", plan.effects, *_flow_switches(plan), plan.adaptive)
 
     def make(self, key: tuple):
         return make_implicit_advance(*key[1:])
 
     def describe(self, key: tuple) -> str:
-        _, bdf2, effects, adaptive = key
-        return f"{'li-bdf2' if bdf2 else 'li-euler'}{', adaptive' if adaptive else ''}; {_effects_text(effects)}"
+        _, bdf2, effects, linear, oscillating, adaptive = key
+        return (
+            f"{'li-bdf2' if bdf2 else 'li-euler'}{', adaptive' if adaptive else ''}, "
+            f"{_flow_text(linear, oscillating)}; {_effects_text(effects)}"
+        )
 
     def history(self, resolved: ResolvedScene) -> np.ndarray:
         return np.zeros((N_STATE, resolved.elements))
@@ -441,13 +461,14 @@ class RigidScheme(_OneFibreScheme):
     name = "rigid"
 
     def kernel_key(self, resolved: ResolvedScene, batched: bool = False) -> tuple:
-        return (self.name, resolved.plan.effects.inertia)
+        return (self.name, resolved.plan.effects.inertia, *_flow_switches(resolved.plan))
 
     def make(self, key: tuple):
         return make_rigid_advance(*key[1:])
 
     def describe(self, key: tuple) -> str:
-        return f"rigid body (RK4), {'with' if key[1] else 'without'} inertia"
+        _, inertia, linear, oscillating = key
+        return f"rigid body (RK4), {'with' if inertia else 'without'} inertia, {_flow_text(linear, oscillating)}"
 
     def history(self, resolved: ResolvedScene) -> np.ndarray:
         """The body state (x_c, y_c, phi, u_c, v_c, phi') of the straight start, and its angle."""

@@ -123,6 +123,7 @@ SUMMARY: tuple[Field, ...] = (
     Field("dt", F, "t*", "the fixed step used (None for adaptive steps)"),
     Field("dt_mean", F, "t*", "t_final over steps: the step actually used, on average"),
     Field("adaptive_tol", F, "fibre lengths", "the local error per step of adaptive stepping"),
+    Field("flow", S, None, "the imposed flow: its preset or gradient, and its modulation"),
     Field("motion_model", S, None, "chain or rigid"),
     Field("motion_reason", S, None, "why that motion model ran"),
     Field("scene_hash", S, None, "the scene's identity (``fibrerun.scenes.resolve.scene_hash``)"),
@@ -245,6 +246,7 @@ def summarise(
         "dt": None if plan.adaptive else resolved.dt,
         "dt_mean": outcome.t_final / steps if steps else None,
         "adaptive_tol": resolved.adaptive_tol,
+        "flow": resolved.scene.flow.text,
         "motion_model": plan.motion,
         "motion_reason": plan.motion_reason,
         "scene_hash": resolved.hash,
@@ -278,7 +280,7 @@ def format_summary(summary: dict[str, Any], source: str) -> str:
     lines = [
         f"fibrerun {s['fibrerun_version']}  {source}  (scene {s['scene_hash']})",
         "  " + "  ".join(f"{k} = {format_number(s[k])}" for k in GROUP_KEYS),
-        f"  {s['motion_model']} model ({s['motion_reason']}), scheme {s['scheme']}, "
+        f"  {s['motion_model']} model ({s['motion_reason']}) in {s['flow'].replace('_', ' ')}, scheme {s['scheme']}, "
         + (
             f"adaptive tol = {format_number(s['adaptive_tol'])} ({s['steps_rejected']} steps rejected, mean dt = "
             f"{format_number(s['dt_mean'], 3)})"

@@ -4,13 +4,14 @@ keys, which the store writes and reads back unchanged; an unknown key is refused
 import datetime as dt
 import json
 import math
+import warnings
 
 import numpy as np
 import pytest
 from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
-from fibrerun import SceneError, load_scene, run_scene
+from fibrerun import SceneError, StabilityWarning, load_scene, run_scene
 from fibrerun.campaigns.provenance import PROVENANCE, provenance
 from fibrerun.campaigns.store import SCHEMA, ResultStore, scene_row
 from fibrerun.simulation.summary import KEYS, SUMMARY, UnknownKeys, format_summary
@@ -54,6 +55,13 @@ fibres = st.one_of(
         st.floats(2e-6, 2e-5),
     ),
 )
+FLOWS = [
+    "simple_shear",
+    "planar_extension",
+    "quiescent",
+    {"gradient": [[0.5, 1.0, 0.0], [0.0, -0.5, 0.0], [0.0, 0.0, 0.0]]},
+    {"preset": "rotation", "oscillation": {"amplitude": 0.5, "frequency": 0.2}},
+]
 FLUID = {"viscosity": 1e-3, "density": 1000.0, "shear_rate": 10.0}
 integrators = st.one_of(
     st.builds(
@@ -81,6 +89,7 @@ def scenes(draw):
         "start": {"tilt_deg": draw(st.sampled_from([0.0, 30.0, -45.0]))},
         "stop": draw(st.sampled_from([{"t_end": 0.3}, {"angle_deg": 10.0, "t_end": 0.3}])),
         "record": draw(st.sampled_from([None, {"every": 0.1}])),
+        "flow": draw(st.sampled_from(FLOWS)),
     }
     if "k_el" not in fibre:
         scene["fluid"] = FLUID
@@ -115,7 +124,9 @@ def test_every_accepted_scene_gives_a_summary_the_store_reads_back_unchanged(tmp
         resolved = load_scene(scene)
     except SceneError:
         assume(False)
-    result = run_scene(resolved)
+    with warnings.catch_warnings():  # a step above the thesis scheme's bound: a diverged run is a summary too
+        warnings.simplefilter("ignore", StabilityWarning)
+        result = run_scene(resolved)
     summary = result.summary
     assert list(summary) == list(KEYS)
     json.dumps(summary, allow_nan=False)

@@ -71,15 +71,48 @@ def test_bond_frames_forces_torques_match_numpy(n, seed):
 
 
 @settings(max_examples=40, deadline=None)
-@given(n=st.integers(2, 40), seed=st.integers(0, 2**32 - 1), drag=st.booleans())
-def test_explicit_update_matches_numpy_and_springs_sum_to_zero(n, seed, drag):
+@given(n=st.integers(2, 40), seed=st.integers(0, 2**32 - 1), drag=st.booleans(), linear=st.booleans())
+def test_explicit_update_matches_numpy_and_springs_sum_to_zero(n, seed, drag, linear):
     rng = np.random.default_rng(seed)
     x, y, theta, u, v, w = random_chain(rng, n)
     fx, fy, tb = (padded(rng.normal(size=n - 1)) for _ in range(3))
     dt = 1e-3
+    g = tuple(rng.normal(size=5)) if linear else SHEAR_FLOW
+    uu, vv, ww = explicit_update(x, y, u, v, w, fx, fy, tb, dt, drag, linear, g)
+    spring_x = -np.diff(fx)
+    spring_y = -np.diff(fy)
+    uf, vf = g[0] * x + g[1] * y, g[2] * x + g[3] * y
+    hydro = drag * np.stack([-6 * np.pi * (u - uf), -6 * np.pi * (v - vf), -8 * np.pi * (w - g[4])])
+    np.testing.assert_allclose(uu, u + dt / C_TR * (hydro[0] + spring_x), rtol=1e-12, atol=1e-14)
+    np.testing.assert_allclose(vv, v + dt / C_TR * (hydro[1] + spring_y), rtol=1e-12, atol=1e-14)
+    np.testing.assert_allclose(ww, w + dt / C_ROT * (hydro[2] + np.diff(tb)), rtol=1e-12, atol=1e-14)
+    assert abs(spring_x.sum()) < 1e-12 * (1 + np.abs(fx).sum())
+    assert abs(spring_y.sum()) < 1e-12 * (1 + np.abs(fy).sum())
+
+
+SHEAR_FLOW = (0.0, 1.0, 0.0, 0.0, -0.5)  # U = y as a linear flow: g_xy = 1, spin -1/2
+
+
+@settings(max_examples=40, deadline=None)
+@given(n=st.integers(2, 40), seed=st.integers(0, 2**32 - 1))
+def test_the_thesis_shear_as_a_linear_flow_gives_its_bits(n, seed):
+    """The kernels specialise U = y; the general linear flow with shear's gradient agrees to the last bit."""
+    rng = np.random.default_rng(seed)
+    x, y, theta, u, v, w = random_chain(rng, n)
+    fx, fy, tb = (padded(rng.normal(size=n - 1)) for _ in range(3))
+    thesis = explicit_update(x, y, u, v, w, fx, fy, tb, 1e-3, True, False, SHEAR_FLOW)
+    general = explicit_update(x, y, u, v, w, fx, fy, tb, 1e-3, True, True, SHEAR_FLOW)
+    for a, b in zip(thesis, general):
+        np.testing.assert_array_equal(a, b)
+
+
+def explicit_update(x, y, u, v, w, fx, fy, tb, dt, drag, linear, g, update=explicit_velocity_update):
+    """The new velocities of one explicit update, checking that the old ones are kept."""
+    n = x.size
     uu, vv, ww = u.copy(), v.copy(), w.copy()
     u0, v0, w0 = (np.zeros(n) for _ in range(3))
-    explicit_velocity_update(
+    update(
+        x,
         y,
         uu,
         vv,
@@ -95,17 +128,12 @@ def test_explicit_update_matches_numpy_and_springs_sum_to_zero(n, seed, drag):
         np.full(n, dt / C_TR),
         np.full(n, dt / C_ROT),
         drag,
+        linear,
+        g,
     )
-    spring_x = -np.diff(fx)
-    spring_y = -np.diff(fy)
-    hydro = drag * np.stack([-6 * np.pi * (u - y), -6 * np.pi * v, -8 * np.pi * (w + 0.5)])
-    np.testing.assert_allclose(uu, u + dt / C_TR * (hydro[0] + spring_x), rtol=1e-12, atol=1e-14)
-    np.testing.assert_allclose(vv, v + dt / C_TR * (hydro[1] + spring_y), rtol=1e-12, atol=1e-14)
-    np.testing.assert_allclose(ww, w + dt / C_ROT * (hydro[2] + np.diff(tb)), rtol=1e-12, atol=1e-14)
     for before, kept in ((u, u0), (v, v0), (w, w0)):
         np.testing.assert_array_equal(before, kept)
-    assert abs(spring_x.sum()) < 1e-12 * (1 + np.abs(fx).sum())
-    assert abs(spring_y.sum()) < 1e-12 * (1 + np.abs(fy).sum())
+    return uu, vv, ww
 
 
 def assemble(u, v, w, nx, ny):
@@ -206,24 +234,9 @@ def test_kernels_agree_with_py_func():
         pairs.append((uu, vv, ww))
     for a, b in zip(*pairs):
         np.testing.assert_array_equal(a, b)
-    out = []
-    for fn in (explicit_velocity_update, explicit_velocity_update.py_func):
-        uu, vv, ww = u.copy(), v.copy(), w.copy()
-        ones = padded(np.ones(6))
-        fn(
-            y,
-            uu,
-            vv,
-            ww,
-            *(np.zeros(7) for _ in range(3)),
-            *sides(ones),
-            *sides(ones),
-            *sides(ones),
-            18.8,
-            25.1,
-            np.full(7, 1e-3),
-            np.full(7, 2e-3),
-            True,
-        )
-        out.append(np.concatenate([uu, vv, ww]))
-    np.testing.assert_array_equal(*out)
+    for linear, g in ((False, SHEAR_FLOW), (True, (0.3, 1.0, -0.2, -0.3, 0.6))):
+        out = []
+        for fn in (explicit_velocity_update, explicit_velocity_update.py_func):
+            ones = padded(np.ones(6))
+            out.append(np.concatenate(explicit_update(x, y, u, v, w, ones, ones, ones, 1e-3, True, linear, g, fn)))
+        np.testing.assert_array_equal(*out)

@@ -96,9 +96,11 @@ def test_shape_measures_on_known_shapes():
     assert smax == pytest.approx(0.5 * math.hypot(0.5, 2.0) - 1.0) and kmax in (n // 2, n // 2 + 1)
     assert flow_profile(2.0 * np.arange(n)) == pytest.approx(1.0)  # upright: 100 %
     assert flow_profile(np.zeros(n)) == 0.0  # along the flow: midpoints on one line
-    y = np.linspace(0, 10, n)
-    assert max_relative_speed(y, y.copy(), np.zeros(n)) == 0.0  # moving with the fluid
-    assert max_relative_speed(y, np.zeros(n), np.zeros(n)) == pytest.approx(10.0)
+    x, y = np.zeros(n), np.linspace(0, 10, n)
+    shear, extension = (0.0, 1.0, 0.0, 0.0, -0.5), (1.0, 0.0, 0.0, -1.0, 0.0)
+    assert max_relative_speed(x, y, y.copy(), np.zeros(n), shear) == 0.0  # moving with the fluid
+    assert max_relative_speed(x, y, np.zeros(n), np.zeros(n), shear) == pytest.approx(10.0)
+    assert max_relative_speed(x, y, np.zeros(n), -y, extension) == 0.0  # U = (x, -y)
 
 
 def test_nonfinite_lengths_surface_as_the_max_strain():
