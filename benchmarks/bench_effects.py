@@ -1,7 +1,8 @@
 """Only what a scene calls for: cost per element-step of each specialisation, in one run.
 
 Angular correction off and on; stretching by spring and by constraint (implicit scheme);
-recording off and on; the rigid model against the chain. Each variant is compiled (or
+recording off and on; the general linear-flow code against the thesis's shear; the rigid model
+against the chain. Each variant is compiled (or
 loaded) before its timed run; medians of three.
 
     python benchmarks/bench_effects.py
@@ -17,26 +18,35 @@ from fibrerun import load_scene, run_scene
 BASE_EFFECTS = ["drag", "inertia", "stretching", "bending", "no_slip"]
 
 
-def variant(n, scheme, dt, effects=BASE_EFFECTS, record=None, motion="chain", t_end=20.0):
+def variant(n, scheme, dt, effects=BASE_EFFECTS, record=None, motion="chain", t_end=20.0, flow="simple_shear"):
     return {
         "fibre": {"elements": n, "k_el": 1e4, "Re_p": 0.1},
         "effects": effects,
         "motion": motion,
+        "flow": flow,
         "integrator": {"scheme": scheme, "dt": dt},
         "stop": {"t_end": t_end},
         "record": record,
     }
 
 
+# the general flow code, with flows that keep the fibre near the stagnation point for the run
+WEAK_EXTENSION = {"gradient": [[0.05, 0.0, 0.0], [0.0, -0.05, 0.0], [0.0, 0.0, 0.0]]}
+OSCILLATING = {"preset": "planar_extension", "oscillation": {"amplitude": 0.1, "frequency": 0.5}}
+
+
 VARIANTS = {
     "thesis, no correction": variant(60, "thesis", 2e-4),
     "thesis, angular correction": variant(60, "thesis", 2e-4, BASE_EFFECTS + ["angular_correction"]),
     "thesis, recording every 0.01": variant(60, "thesis", 2e-4, record={"every": 0.01}),
+    "thesis, steady linear flow": variant(60, "thesis", 2e-4, flow=WEAK_EXTENSION),
+    "thesis, oscillating flow": variant(60, "thesis", 2e-4, flow=OSCILLATING),
     "li-bdf2, springs": variant(60, "li-bdf2", 0.01, t_end=200.0),
     "li-bdf2, inextensible": variant(
         60, "li-bdf2", 0.01, ["drag", "inertia", "inextensible", "bending", "no_slip"], t_end=200.0
     ),
     "li-bdf2, overdamped": variant(60, "li-bdf2", 0.01, ["drag", "stretching", "bending", "no_slip"], t_end=200.0),
+    "li-bdf2, oscillating flow": variant(60, "li-bdf2", 0.01, t_end=200.0, flow=OSCILLATING),
     "rigid (RK4)": variant(60, "thesis", 2e-4, motion="rigid", t_end=2000.0),
 }
 

@@ -36,7 +36,7 @@ def _progress_bar(resolved):
     t_end, angle = resolved.t_end, resolved.scene.stop.angle_deg
     # phi turns as unevenly as Jeffery's orbit: measured in the rigid chain's time, it advances evenly
     rigid_time = Jeffery(chain_axis_ratio(resolved.elements)).crossing_time
-    start = rigid_time(max(0.0, resolved.scene.start.tilt_deg))
+    start = rigid_time(max(0.0, resolved.scene.start.tilt))
     stop = rigid_time(angle) if angle else math.inf
     bar = tqdm(
         total=1000,

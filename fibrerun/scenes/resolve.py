@@ -199,6 +199,8 @@ class ResolvedScene:
         b = self.bending_numbers["B_343"]
         if self.kink_bonds:
             return "chain", "auto: a kinked fibre is never taken as rigid"
+        if self.scene.start.shape != "straight":
+            return "chain", "auto: a bent start is never taken as rigid"
         if "angular_correction" in self.effects:
             return "chain", "auto: the angular correction acts only in the chain model"
         if b >= RIGID_B_343:
@@ -268,17 +270,22 @@ class ResolvedScene:
         return ks, kb
 
     def initial_state(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """State (6, N) of a straight fibre at rest, and its bond angles and half turns."""
+        """State (6, N) of the fibre at rest (straight or an arc), and its bond angles and half turns."""
         n = self.elements
         start = self.scene.start
-        phi0 = math.radians(start.tilt_deg)
+        phi0 = math.radians(start.tilt)
         direction = np.array([math.sin(phi0), math.cos(phi0)])
-        offset = 1.0 if start.anchor == "upward" else -(n - 1.0)
-        along = offset + 2.0 * np.arange(n)
         state = np.zeros((N_STATE, n))
-        state[X] = along * direction[0]
-        state[Y] = along * direction[1]
-        state[THETA] = -phi0 if start.element_angles == "along" else 0.0
+        if start.shape == "arc":
+            state[X], state[Y], state[THETA] = _arc(n, start.curvature, phi0, start.anchor == "upward")
+        else:
+            offset = 1.0 if start.anchor == "upward" else -(n - 1.0)
+            along = offset + 2.0 * np.arange(n)
+            state[X] = along * direction[0]
+            state[Y] = along * direction[1]
+            state[THETA] = -phi0
+        if start.element_angles == "zero":
+            state[THETA] = 0.0
         alpha = np.zeros(n + 1)
         npi = np.zeros(n + 1, dtype=np.int64)
         bond_angle_branch(state[X], state[Y], alpha, npi, self.constants.pi)
@@ -334,6 +341,25 @@ class ResolvedScene:
             **self.bending_numbers,
             "stable_dt": self.stable_dt,
         }
+
+
+def _arc(n: int, curvature: float, phi0: float, upward: bool) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Centres and element angles of N touching elements on an arc of ``curvature`` about the
+    axis phi0 (clockwise from +y): neighbouring centres 2 apart subtend 2 asin(curvature) at
+    its centre of curvature; each element's angle follows the tangent (theta = s - phi0, s the
+    tangent's turn from the axis). ``upward``: element 1's end at the origin."""
+    d = np.array([math.sin(phi0), math.cos(phi0)])  # the axis
+    right = np.array([math.cos(phi0), -math.sin(phi0)])  # d turned clockwise by 90 degrees
+    turn = (np.arange(n) - 0.5 * (n - 1)) * 2.0 * math.asin(curvature)  # tangent angle from the axis, ccw
+    if curvature == 0.0:
+        along, across = 2.0 * (np.arange(n) - 0.5 * (n - 1)), np.zeros(n)
+    else:
+        radius = 1.0 / curvature
+        along, across = radius * np.sin(turn), radius * (np.cos(turn) - 1.0)
+    centres = np.outer(along, d) + np.outer(across, right)
+    tangent_1 = math.cos(turn[0]) * d - math.sin(turn[0]) * right
+    centres -= (centres[0] - tangent_1) if upward else centres.mean(axis=0)
+    return centres[:, 0], centres[:, 1], turn - phi0
 
 
 def resolve_scene(scene: Scene) -> ResolvedScene:

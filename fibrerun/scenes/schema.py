@@ -19,6 +19,7 @@ Example (Trial 1(b))::
 
 from __future__ import annotations
 
+import math
 from typing import Annotated, Literal
 
 from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, model_validator
@@ -238,12 +239,18 @@ def _flow_shorthand(value):
 
 
 class Start(_Strict):
-    """A straight fibre at rest, tilted clockwise from +y by ``tilt_deg``.
+    """A fibre at rest, its end-to-end axis tilted clockwise from +y by ``tilt_deg``, or
+    along ``direction: [x, y, z]`` (the planar model takes z = 0).
 
     ``anchor: upward`` puts element 1's end at the origin (element 1 at y = 1 when
     upright, as the listing and Trial 1(c) on); ``centred`` centres the fibre on the
     origin (Trial 1(a)). In a scene, ``start: upward`` and ``start: centred`` are the
     upright fibre.
+
+    ``shape: arc`` bends it, at rest and stressed, into a circular arc of ``curvature``
+    (1/a_o, |curvature| < 1) about that axis, neighbouring elements touching (centres 2
+    apart): positive curvature bulges its middle to the right of the axis (clockwise
+    from it), each element turned with the arc's tangent.
 
     ``element_angles: along`` turns each element with the fibre (theta = -tilt, so every
     bond starts in rolling contact, Eq. 2.25); ``zero`` leaves theta = 0 whatever the tilt,
@@ -252,8 +259,35 @@ class Start(_Strict):
     """
 
     tilt_deg: Annotated[float, Field(ge=-180.0, le=180.0)] = 0.0
+    direction: list[Finite] | None = None
     anchor: Literal["upward", "centred"] = "upward"
     element_angles: Literal["along", "zero"] = "along"
+    shape: Literal["straight", "arc"] = "straight"
+    curvature: Annotated[float, Field(gt=-1.0, lt=1.0)] = 0.0
+
+    @model_validator(mode="after")
+    def _axis(self) -> Start:
+        if self.direction is not None:
+            d = self.direction
+            if len(d) != 3:
+                raise At("direction", f"a direction is [x, y, z], got {d}")
+            if math.hypot(*d) == 0.0:
+                raise At("direction", "a start direction of zero length points nowhere")
+            if d[2] != 0.0:
+                raise At("direction", f"z = {d[2]:g}: the planar model keeps the fibre in the x-y plane "
+                         "(3-D motion is not built yet)")
+            if self.tilt_deg != 0.0:
+                raise At("direction", "give tilt_deg or direction, not both")
+        if self.shape == "straight" and self.curvature != 0.0:
+            raise At("curvature", "a curvature bends the fibre only with shape: arc")
+        return self
+
+    @property
+    def tilt(self) -> float:
+        """The end-to-end axis, degrees clockwise from +y."""
+        if self.direction is None:
+            return self.tilt_deg
+        return math.degrees(math.atan2(self.direction[0], self.direction[1]))
 
 
 def _start_shorthand(value):
@@ -393,6 +427,8 @@ class Scene(_Strict):
         problem = scheme_conflict(self.integrator.scheme, self.motion == "rigid", self.effects)
         if problem:
             raise At("motion" if self.motion == "rigid" else "effects", problem)
+        if self.motion == "rigid" and self.start.shape != "straight":
+            raise At("start.shape", "the rigid model is straight; a bent start needs motion: chain")
         if self.motion == "rigid" and "drag" not in self.effects:
             raise At("motion", "a rigid fibre without drag never moves")
         for i, kink in enumerate(self.fibre.kinks):

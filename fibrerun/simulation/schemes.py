@@ -98,7 +98,7 @@ def fibre_arrays(
     ks, kb = resolved.bond_constants()
     orient = np.array([state[X, -1] - state[X, 0], state[Y, -1] - state[Y, 0], 0.0, resolved.dt])
     counters = np.zeros(N_COUNTERS, dtype=np.int64)
-    counters[QUARTERS] = math.floor(resolved.scene.start.tilt_deg / 90.0)
+    counters[QUARTERS] = math.floor(resolved.scene.start.tilt / 90.0)
     crossing_t = np.full(crossing_slots(resolved), np.nan)
     extremes = np.zeros(N_EXTREMES)
     extremes[STRAIN_MIN], extremes[STRAIN_MAX] = math.inf, -math.inf
@@ -474,7 +474,7 @@ class RigidScheme(_OneFibreScheme):
         """The body state (x_c, y_c, phi, u_c, v_c, phi') of the straight start, and its angle."""
         state, _, _ = resolved.initial_state()
         history = np.zeros((2, max(resolved.elements, N_BODY)))
-        phi0 = math.radians(resolved.scene.start.tilt_deg)
+        phi0 = math.radians(resolved.scene.start.tilt)
         history[0, :3] = state[X].mean(), state[Y].mean(), phi0
         history[1, 0] = phi0
         return history
