@@ -321,10 +321,25 @@ def _run_locked(
             report.interrupted = True
     finally:
         bar.close()
-        client.close()
-        if cluster is not None:
-            cluster.close()
+        _close(client, cluster)
     return reports
+
+
+def _quiet_heartbeats() -> None:
+    """Worker side, as the cluster closes: a heartbeat that meets the closed scheduler is logged
+    with its traceback (``Failed to communicate with scheduler during heartbeat``), which is
+    shutdown, not news."""
+    logging.getLogger("distributed.worker").setLevel(logging.CRITICAL)
+
+
+def _close(client, cluster) -> None:
+    """Close the client and a cluster of our own without the workers' shutdown tracebacks."""
+    if cluster is not None:
+        with contextlib.suppress(Exception):  # a client broken by Ctrl-C still closes below
+            client.run(_quiet_heartbeats)
+    client.close()
+    if cluster is not None:
+        cluster.close()
 
 
 def _params_text(params: dict) -> str | None:
