@@ -274,8 +274,10 @@ class Start(_Strict):
             if math.hypot(*d) == 0.0:
                 raise At("direction", "a start direction of zero length points nowhere")
             if d[2] != 0.0:
-                raise At("direction", f"z = {d[2]:g}: the planar model keeps the fibre in the x-y plane "
-                         "(3-D motion is not built yet)")
+                raise At(
+                    "direction",
+                    f"z = {d[2]:g}: the planar model keeps the fibre in the x-y plane (3-D motion is not built yet)",
+                )
             if self.tilt_deg != 0.0:
                 raise At("direction", "give tilt_deg or direction, not both")
         if self.shape == "straight" and self.curvature != 0.0:
