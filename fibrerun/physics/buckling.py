@@ -1,0 +1,78 @@
+"""A straight filament along the compressional axis of planar extension buckles above a
+critical elasto-viscous number: the linear stability problem, derived for any local drag.
+
+Filament along y, U = (x, -y) (rate 1), free ends, no inertia, local drag per length
+``zeta_perp`` across and ``zeta_par`` along it. The base state is straight and compressed,
+``T = zeta_par (s^2 - L^2/4) / 2``. A transverse perturbation h(s, t) obeys, to first order,
+
+    zeta_perp h_t = zeta_perp h + (zeta_perp - zeta_par) s h_s - EI h_ssss + (T h_s)_s,
+
+and with s = L s', t = t' zeta_perp L^4 / EI:
+
+    h_t' = -h'''' + eta [h + (1 - r) s' h' + r ((s'^2 - 1/4) / 2 h')'],   r = zeta_par / zeta_perp,
+
+with ``eta = zeta_perp L^4 / EI`` (rate 1) and h'' = h''' = 0 at s' = +-1/2. Translation
+(h = const, growth eta) and rotation are rigid-body modes; buckling is the first symmetric
+bending mode turning unstable. For slender-body drag (r = 1/2, zeta_perp = 8 pi mu / c) this
+eta is Young and Shelley's (2007) 8 pi mu L^4 / (EI c), buckling at 153.2; the bead chain's
+drag is isotropic (r = 1, zeta = 3 pi per a_o, EI = 2 k_b*, L = 2N), so its eta is
+``192 N^4 / k_el`` for a solid fibre (``chain_eta``).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from fibrerun.physics.groups import ElementConstants
+
+
+def _operator(eta: float, drag_ratio: float, points: int) -> np.ndarray:
+    """The linear operator on ``points`` uniform nodes of [-1/2, 1/2], second-order finite
+    differences, the free-end conditions h'' = h''' = 0 by two ghost nodes at each end."""
+    m = points
+    s = np.linspace(-0.5, 0.5, m)
+    d = s[1] - s[0]
+    ghosts = np.zeros((m + 4, m))  # the extended nodes -2 .. m+1 from the nodes 0 .. m-1
+    ghosts[2 : m + 2] = np.eye(m)
+    ghosts[1] = 2 * ghosts[2] - ghosts[3]  # h'' = 0 at the left end
+    ghosts[0] = ghosts[4] - 2 * ghosts[3] + 2 * ghosts[1]  # h''' = 0
+    ghosts[m + 2] = 2 * ghosts[m + 1] - ghosts[m]
+    ghosts[m + 3] = 2 * ghosts[m + 2] - 2 * ghosts[m] + ghosts[m - 1]
+
+    def stencil(weights: list[float], scale: float) -> np.ndarray:
+        half = len(weights) // 2
+        rows = np.zeros((m, m + 4))
+        for i in range(m):
+            rows[i, i + 2 - half : i + 3 + half] = np.array(weights) / scale
+        return rows @ ghosts
+
+    d1, d2, d4 = stencil([-0.5, 0.0, 0.5], d), stencil([1.0, -2.0, 1.0], d**2), stencil([1, -4, 6, -4, 1], d**4)
+    tension = np.diag(s) @ d1 + np.diag((s**2 - 0.25) / 2) @ d2  # ((s^2 - 1/4) / 2 h')'
+    return -d4 + eta * (np.eye(m) + (1 - drag_ratio) * np.diag(s) @ d1 + drag_ratio * tension)
+
+
+def bending_growth(eta: float, drag_ratio: float, points: int = 201) -> float:
+    """The growth rate (units EI / (zeta_perp L^4)) of the least stable symmetric bending mode."""
+    values, vectors = np.linalg.eig(_operator(eta, drag_ratio, points))
+    growth = -np.inf
+    for value, vector in zip(values, vectors.T):
+        h = np.real(vector)
+        symmetric = np.linalg.norm(h - h[::-1]) < 1e-6 * np.linalg.norm(h)
+        translation = np.linalg.norm(h - h.mean()) < 1e-6 * np.linalg.norm(h)
+        if symmetric and not translation and abs(value.imag) <= 1e-9 * max(1.0, abs(value)):
+            growth = max(growth, value.real)
+    return growth
+
+
+def buckling_threshold(drag_ratio: float, points: int = 201, low: float = 10.0, high: float = 1000.0) -> float:
+    """The eta at which the first symmetric bending mode turns unstable, by bisection."""
+    for _ in range(50):
+        middle = 0.5 * (low + high)
+        low, high = (low, middle) if bending_growth(middle, drag_ratio, points) > 0 else (middle, high)
+    return 0.5 * (low + high)
+
+
+def chain_eta(constants: ElementConstants, elements: int) -> float:
+    """The bead chain's elasto-viscous number zeta L^4 / EI at rate 1: zeta = 3 pi (6 pi per
+    element of length 2), L = 2N, EI = 2 k_b*."""
+    return 3.0 * np.pi * (2.0 * elements) ** 4 / (2.0 * constants.k_b)
