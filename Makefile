@@ -53,11 +53,13 @@ docs: $(DOCS_STAMP)
 	$(BIN)/mkdocs build --strict
 
 bench: $(STAMP)
+	$(BIN)/python -m pip install --quiet -e '.[bench]'
 	$(BIN)/python benchmarks/bench_kernels.py
 	$(BIN)/python benchmarks/bench_campaign.py
 	$(BIN)/python benchmarks/bench_stiff.py
 	$(BIN)/python benchmarks/bench_effects.py
 	$(BIN)/python benchmarks/bench_reproduction.py
+	$(BIN)/python benchmarks/bench_peers.py
 
 clean:
 	rm -rf $(VENV) build *.egg-info .pytest_cache .hypothesis site docs/reference

@@ -1,0 +1,160 @@
+"""Peers side by side, in one run: a slightly bent free filament relaxing in a quiescent viscous
+fluid (isotropic drag zeta per length, no inertia, no Brownian motion). Its first free-free mode
+decays at sigma = EI beta^4 / (zeta L^4), beta = 4.7300 (cos beta cosh beta = 1); each code runs it
+at several resolutions and reports its error in sigma against its wall time.
+
+- fibrerun: the bead chain, overdamped and inextensible, li-bdf2 (EI = 2 k_b*, zeta = 3 pi per a_o,
+  L = 2N; ``tests/validation/test_starts_and_relaxation.py``).
+- PyElastica (``pip install -e '.[bench]'``): a Cosserat rod with an explicit drag force -zeta v per
+  Voronoi length on its nodes (its dampers are per unit mass and biased by gamma dt / 2), density
+  small enough that inertia shifts sigma by eps = rho A sigma / zeta = 1e-4, r/L = 1e-2 (its rods
+  shear: about -17.4 (r/L)^2 = -1.7e-3 in sigma), PositionVerlet at half its stable step.
+- Cytosim: not yet (its 2-D build and configuration: ``benchmarks/peers.md``).
+
+The same start for both: an arc of small curvature (tangent angle linear in arc length); sigma is
+fitted to the log of the chord deflection from one to two relaxation times, when the third mode
+(29 times faster) is gone.
+
+    python benchmarks/bench_peers.py
+"""
+
+from __future__ import annotations
+
+import math
+import time
+
+import numpy as np
+
+from fibrerun import load_scene, run_scene
+from fibrerun.kernels.geometry import chord_deflection
+
+BETA = 4.730040744862704
+
+
+def fitted_rate(t: np.ndarray, deflection: np.ndarray, relaxation: float) -> float:
+    late = (t >= relaxation) & (t <= 2.0 * relaxation)
+    return float(-np.polyfit(t[late], np.log(deflection[late]), 1)[0])
+
+
+def fibrerun_run(n: int) -> tuple[float, float, int]:
+    """(error in sigma, wall s, steps) of the bead chain of n elements."""
+    k_el = 0.05 * 3 * math.pi * (2 * n) ** 4 / (2 * (math.pi / 8) * BETA**4)  # sigma = 0.05 per t*
+    scene = {
+        "fibre": {"elements": n, "k_el": k_el, "Re_p": 0.01},
+        "flow": "quiescent",
+        "effects": ["drag", "inextensible", "bending", "no_slip"],
+        "start": {"shape": "arc", "curvature": 0.01 / n, "anchor": "centred"},
+        "integrator": {"scheme": "li-bdf2", "dt": 0.05},
+        "stop": {"t_end": 40.0},
+        "record": {"every": 0.4},
+    }
+    resolved = load_scene(scene)
+    sigma = 2 * resolved.constants.k_b * BETA**4 / (3 * math.pi * (2 * n) ** 4)
+    run_scene(load_scene({**scene, "stop": {"t_end": 0.1}}))  # compile or load apart from the timing
+    tic = time.perf_counter()
+    result = run_scene(resolved)
+    wall = time.perf_counter() - tic
+    traj = result.trajectory
+    deflection = np.array([chord_deflection(traj.x[i], traj.y[i]) for i in range(traj.t.size)])
+    return fitted_rate(traj.t, deflection, 1.0 / sigma) / sigma - 1.0, wall, result.summary["steps"]
+
+
+def pyelastica_run(n: int, r_over_l: float = 1e-2, eps: float = 1e-4) -> tuple[float, float, int]:
+    """(error in sigma, wall s, steps) of a PyElastica rod of n elements; EI = L = 1, zeta = beta^4
+    so that sigma = 1."""
+    import elastica as ea
+
+    class Sim(ea.BaseSystemCollection, ea.Forcing, ea.CallBacks):
+        pass
+
+    class IsotropicDrag(ea.NoForces):
+        """F_i = -zeta l_i v_i, l_i the node's Voronoi length (half a segment at the ends)."""
+
+        def __init__(self, zeta, rest_lengths):
+            super().__init__()
+            length = np.zeros(rest_lengths.size + 1)
+            length[:-1] += 0.5 * rest_lengths
+            length[1:] += 0.5 * rest_lengths
+            self.coefficient = zeta * length
+
+        def apply_forces(self, system, time=0.0):
+            system.external_forces -= self.coefficient * system.velocity_collection
+
+    class Recorder(ea.CallBackBaseClass):
+        def __init__(self, every, out):
+            super().__init__()
+            self.every, self.out = every, out
+
+        def make_callback(self, system, time, current_step):
+            if current_step % self.every == 0:
+                self.out.append((float(time), system.position_collection[:2].copy()))
+
+    ei, zeta, length = 1.0, BETA**4, 1.0
+    sigma = ei * BETA**4 / (zeta * length**4)
+    radius = r_over_l * length
+    youngs = 4 * ei / (math.pi * radius**4)
+    density = eps * zeta / (sigma * math.pi * radius**2)
+    dl = length / n
+    s = (np.arange(n) + 0.5) * dl
+    angle = 0.01 * (s - 0.5 * length)  # an arc: tangent angle linear in arc length
+    tangent = np.stack([np.cos(angle), np.sin(angle), np.zeros(n)])
+    position = np.zeros((3, n + 1))
+    position[:, 1:] = np.cumsum(dl * tangent, axis=1)
+    d1 = np.tile([[0.0], [0.0], [1.0]], (1, n))
+    directors = np.stack([d1, np.cross(tangent, d1, axis=0), tangent])
+    sim = Sim()
+    rod = ea.CosseratRod.straight_rod(
+        n,
+        np.zeros(3),
+        np.array([1.0, 0, 0]),
+        np.array([0.0, 0, 1]),
+        length,
+        radius,
+        density,
+        youngs_modulus=youngs,
+        position=position,
+        directors=directors,
+    )
+    sim.append(rod)
+    sim.add_forcing_to(rod).using(IsotropicDrag, zeta, rod.rest_lengths.copy())
+    frames: list = []
+    dt = 0.5 * min(
+        2 * density * math.pi * radius**2 / zeta,
+        dl * math.sqrt(density / youngs),
+        radius * math.sqrt(3 * density / ((27 / 28) * youngs)),
+    )  # drag, axial, shear-rotary limits
+    t_end = 2.0 / sigma
+    steps = int(math.ceil(t_end / dt))
+    sim.collect_diagnostics(rod).using(Recorder, every=max(1, steps // 200), out=frames)
+    sim.finalize()
+    tic = time.perf_counter()
+    ea.integrate(ea.PositionVerlet(), sim, t_end, steps, progress_bar=False)
+    wall = time.perf_counter() - tic
+    t = np.array([f[0] for f in frames])
+    deflection = np.array(
+        [chord_deflection(np.ascontiguousarray(f[1][0]), np.ascontiguousarray(f[1][1])) for f in frames]
+    )
+    return fitted_rate(t, deflection, 1.0 / sigma) / sigma - 1.0, wall, steps
+
+
+def main() -> None:
+    print(
+        "# a bent free filament relaxing in quiescent fluid: error in sigma = EI beta^4 / (zeta L^4) "
+        "against wall time, one core"
+    )
+    print(f"{'code':<12} {'N':>4} {'error':>9} {'wall s':>8} {'steps':>9}")
+    rows = [("fibrerun", n, *fibrerun_run(n)) for n in (10, 20, 40, 80)]
+    try:
+        import elastica  # noqa: F401
+    except ImportError:
+        print("PyElastica is not installed: pip install -e '.[bench]'")
+    else:
+        pyelastica_run(4)  # numba compiles PyElastica's kernels on the first run
+        rows += [("pyelastica", n, *pyelastica_run(n)) for n in (10, 20, 40)]
+    for code, n, error, wall, steps in rows:
+        print(f"{code:<12} {n:>4} {100 * error:>8.3f}% {wall:>8.3f} {steps:>9}")
+    print("Cytosim: not run yet (benchmarks/peers.md has its 2-D build and configuration)")
+
+
+if __name__ == "__main__":
+    main()
