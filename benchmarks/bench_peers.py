@@ -9,19 +9,27 @@ at several resolutions and reports its error in sigma against its wall time.
   Voronoi length on its nodes (its dampers are per unit mass and biased by gamma dt / 2), density
   small enough that inertia shifts sigma by eps = rho A sigma / zeta = 1e-4, r/L = 1e-2 (its rods
   shear: about -17.4 (r/L)^2 = -1.7e-3 in sigma), PositionVerlet at half its stable step.
-- Cytosim: not yet (its 2-D build and configuration: ``benchmarks/peers.md``).
+- Cytosim (a 2-D ``sim``: ``benchmarks/build_cytosim.sh`` builds one into .venv/cytosim-2d, or
+  ``CYTOSIM_SIM`` names one): its
+  fibre, inextensible and overdamped, implicit Euler, kT = 0, with the viscosity that makes its
+  drag zeta per length (``zeta (ln(0.5 L / drag_radius) + 0.32) / (3 pi)``) and a ``tolerance``
+  far below the motion of one step (it bounds the displacement error of a step when kT = 0).
 
 The same start for both: an arc of small curvature (tangent angle linear in arc length); sigma is
 fitted to the log of the chord deflection from one to two relaxation times, when the third mode
 (29 times faster) is gone.
 
-    python benchmarks/bench_peers.py
+    python benchmarks/bench_peers.py [--figure benchmarks/figures/peers-relaxation.png]
 """
 
 from __future__ import annotations
 
 import math
+import os
+import subprocess
+import tempfile
 import time
+from pathlib import Path
 
 import numpy as np
 
@@ -137,12 +145,114 @@ def pyelastica_run(n: int, r_over_l: float = 1e-2, eps: float = 1e-4) -> tuple[f
     return fitted_rate(t, deflection, 1.0 / sigma) / sigma - 1.0, wall, steps
 
 
+CYTOSIM_CONFIG = """set simul system
+{{
+    dim = 2
+    time_step = {step}
+    kT = 0
+    viscosity = {viscosity!r}
+    tolerance = {tolerance}
+    verbose = 0
+}}
+set space cell
+{{
+    shape = sphere
+}}
+new cell
+{{
+    radius = 5
+}}
+set fiber filament
+{{
+    rigidity = 1
+    segmentation = {segmentation!r}
+    drag_radius = 0.0125
+    drag_length = 5
+    confine = off
+}}
+new filament
+{{
+    placement = off
+    shape = {shape}
+}}
+report fiber:point points.txt {{ precision = 12; append = 0 }}
+repeat {frames}
+{{
+    run {steps_per_frame} system
+    report fiber:point points.txt {{ precision = 12 }}
+}}
+"""
+
+
+def cytosim_run(sim: str, n: int, step: float) -> tuple[float, float, int]:
+    """(error in sigma, wall s, steps) of a Cytosim fibre of n segments at time step ``step``
+    (relaxation times); EI = L = 1, zeta = beta^4 so that sigma = 1."""
+    zeta, length, frames = BETA**4, 1.0, 40
+    s = (np.arange(2000) + 0.5) * length / 2000
+    angle = 0.01 * (s - 0.5 * length)  # the same arc, as a fine polyline Cytosim resamples
+    points = np.vstack([[0.0, 0.0], np.cumsum(np.c_[np.cos(angle), np.sin(angle)] * length / 2000, axis=0)])
+    points -= points.mean(axis=0)
+    steps_per_frame = max(1, round(2.0 / frames / step))
+    config = CYTOSIM_CONFIG.format(
+        step=step,
+        viscosity=zeta * (math.log(0.5 * length / 0.0125) + 0.32) / (3 * math.pi),
+        tolerance=1e-6 * 1.25e-3 * step,  # a millionth of the mid-point's motion in one step
+        segmentation=length / n,
+        shape=", ".join(f"{x:.15g} {y:.15g}" for x, y in points),
+        frames=frames,
+        steps_per_frame=steps_per_frame,
+    )
+    with tempfile.TemporaryDirectory() as folder:
+        Path(folder, "config.cym").write_text(config)
+        tic = time.perf_counter()
+        subprocess.run([sim, "config.cym"], cwd=folder, check=True, capture_output=True)
+        wall = time.perf_counter() - tic
+        blocks = Path(folder, "points.txt").read_text().split("% time")[1:]
+    t = np.array([float(b.split()[0]) for b in blocks])
+    xy = [
+        np.array(
+            [line.split()[1:3] for line in b.splitlines()[1:] if line.strip() and not line.startswith("%")], dtype=float
+        )
+        for b in blocks
+    ]
+    deflection = np.array([chord_deflection(np.ascontiguousarray(p[:, 0]), np.ascontiguousarray(p[:, 1])) for p in xy])
+    return fitted_rate(t, deflection, 1.0) - 1.0, wall, steps_per_frame * frames
+
+
+def work_precision(rows: list[tuple], path: Path) -> None:
+    """|error in sigma| against wall time, one line per code (and Cytosim time step)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(6.0, 4.2), layout="constrained")
+    for code in dict.fromkeys(r[0] for r in rows):
+        mine = [r for r in rows if r[0] == code]
+        ax.loglog([r[3] for r in mine], [100 * abs(r[2]) for r in mine], "o-", label=code)
+        for r in mine:
+            ax.annotate(f"N={r[1]}", (r[3], 100 * abs(r[2])), textcoords="offset points", xytext=(4, 3), fontsize=7)
+    ax.set_xlabel("wall time (s, one core)")
+    ax.set_ylabel("|error in sigma| (%)")
+    ax.set_title("A bent free filament relaxing in quiescent fluid", fontsize=10)
+    ax.legend(fontsize=8)
+    ax.grid(True, which="both", alpha=0.3)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
 def main() -> None:
+    import argparse
+
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--figure", type=Path, help="write the work-precision figure here (PNG)")
+    args = parser.parse_args()
     print(
         "# a bent free filament relaxing in quiescent fluid: error in sigma = EI beta^4 / (zeta L^4) "
         "against wall time, one core"
     )
-    print(f"{'code':<12} {'N':>4} {'error':>9} {'wall s':>8} {'steps':>9}")
+    print(f"{'code':<17} {'N':>4} {'error':>9} {'wall s':>8} {'steps':>9}")
     rows = [("fibrerun", n, *fibrerun_run(n)) for n in (10, 20, 40, 80)]
     try:
         import elastica  # noqa: F401
@@ -151,9 +261,19 @@ def main() -> None:
     else:
         pyelastica_run(4)  # numba compiles PyElastica's kernels on the first run
         rows += [("pyelastica", n, *pyelastica_run(n)) for n in (10, 20, 40)]
+    built = Path(__file__).parents[1] / ".venv" / "cytosim-2d" / "build" / "bin" / "sim"
+    sim = os.environ.get("CYTOSIM_SIM") or (str(built) if built.exists() else None)
+    if sim:
+        rows += [
+            (f"cytosim, dt {step:g}", n, *cytosim_run(sim, n, step)) for step in (1e-3, 1e-4) for n in (10, 20, 40, 80)
+        ]
+    else:
+        print("Cytosim: no 2-D sim (benchmarks/build_cytosim.sh builds one, or set CYTOSIM_SIM)")
     for code, n, error, wall, steps in rows:
-        print(f"{code:<12} {n:>4} {100 * error:>8.3f}% {wall:>8.3f} {steps:>9}")
-    print("Cytosim: not run yet (benchmarks/peers.md has its 2-D build and configuration)")
+        print(f"{code:<17} {n:>4} {100 * error:>8.3f}% {wall:>8.3f} {steps:>9}")
+    if args.figure:
+        work_precision(rows, args.figure)
+        print(f"figure: {args.figure}")
 
 
 if __name__ == "__main__":
