@@ -52,6 +52,28 @@ def test_a_batch_gives_each_fibre_its_lone_run_bit_for_bit(monkeypatch):
         same_result(alone, b)
 
 
+@pytest.mark.parametrize(
+    "flow",
+    ["planar_extension", {"preset": "simple_shear", "oscillation": {"amplitude": 1.0, "frequency": 0.2, "mean": 0.5}}],
+)
+def test_a_batch_in_another_flow_gives_each_fibre_its_lone_run(flow):
+    """The block kernel's one pass reads each element's position for the flow at it."""
+    scenes = [
+        merged(
+            SHORT,
+            flow=flow,
+            start={"tilt_deg": 20.0},
+            stop={"angle_deg": None, "t_end": 4.0},
+            fibre={"youngs_modulus": k},
+        )
+        for k in (100.0, 200.0, 300.0, 400.0)
+    ]
+    batched = run_scenes([load_scene(s) for s in scenes])
+    assert {r.summary["lanes"] for r in batched} == {4}
+    for s, b in zip(scenes, batched):
+        same_result(run_scene(load_scene(s)), b)
+
+
 def test_the_angular_correction_and_listing_solver_batch_too():
     scenes = [
         merged(
