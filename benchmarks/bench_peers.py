@@ -19,11 +19,16 @@ The same start for both: an arc of small curvature (tangent angle linear in arc 
 fitted to the log of the chord deflection from one to two relaxation times, when the third mode
 (29 times faster) is gone.
 
-    python benchmarks/bench_peers.py [--figure benchmarks/figures/peers-relaxation.png]
+    python benchmarks/bench_peers.py [--out benchmarks/figures]
+
+``--out`` writes the table (peers-relaxation.csv, its first line saying where and when) and the
+work-precision figure (peers-relaxation.png); ``make report`` puts both in the report.
 """
 
 from __future__ import annotations
 
+import csv
+import io
 import math
 import os
 import subprocess
@@ -246,7 +251,7 @@ def main() -> None:
     import argparse
 
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--figure", type=Path, help="write the work-precision figure here (PNG)")
+    parser.add_argument("--out", type=Path, help="write peers-relaxation.csv and peers-relaxation.png here")
     args = parser.parse_args()
     print(
         "# a bent free filament relaxing in quiescent fluid: error in sigma = EI beta^4 / (zeta L^4) "
@@ -271,9 +276,38 @@ def main() -> None:
         print("Cytosim: no 2-D sim (benchmarks/build_cytosim.sh builds one, or set CYTOSIM_SIM)")
     for code, n, error, wall, steps in rows:
         print(f"{code:<17} {n:>4} {100 * error:>8.3f}% {wall:>8.3f} {steps:>9}")
-    if args.figure:
-        work_precision(rows, args.figure)
-        print(f"figure: {args.figure}")
+    if args.out:
+        record(rows, args.out)
+        print(f"written: {args.out / 'peers-relaxation.csv'}, {args.out / 'peers-relaxation.png'}")
+
+
+def record(rows: list[tuple], out: Path) -> None:
+    """The table as CSV (a first comment line with the machine, date and versions) and the figure."""
+    import datetime
+    import platform
+    from importlib.metadata import PackageNotFoundError, version
+
+    from fibrerun.campaigns.provenance import git_commit
+    from fibrerun.io import write_text_atomic
+
+    def installed(name: str) -> str:
+        try:
+            return version(name)
+        except PackageNotFoundError:
+            return "not installed"
+
+    commit = git_commit()
+    commit = commit[:7] + ("-dirty" if commit.endswith("-dirty") else "")
+    stamp = (
+        f"# bench_peers.py, {datetime.date.today()}, {platform.node()} ({os.cpu_count()} cores), fibrerun "
+        f"{commit}, pyelastica {installed('pyelastica')}, cytosim 1.0.5 (2-D sim)"
+    )
+    table = io.StringIO()
+    writer = csv.writer(table, lineterminator="\n")
+    writer.writerow(["code", "N", "error", "wall_s", "steps"])
+    writer.writerows([c, n, repr(e), repr(w), s] for c, n, e, w, s in rows)
+    write_text_atomic(out / "peers-relaxation.csv", stamp + "\n" + table.getvalue())
+    work_precision(rows, out / "peers-relaxation.png")
 
 
 if __name__ == "__main__":

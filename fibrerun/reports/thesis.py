@@ -41,6 +41,7 @@ from fibrerun.reports.compare import (
     rel,
 )
 from fibrerun.reports.document import Block, Figure, Heading, Paragraph, Table, to_html, to_markdown
+from fibrerun.reports.peers import peers_section
 from fibrerun.reports.reference import thesis_reference
 from fibrerun.simulation import Trajectory
 from fibrerun.version import MODEL_VERSION, __version__
@@ -140,7 +141,8 @@ def crossing_times(row: dict) -> dict[int, float]:
 class ThesisReport:
     """The report's sections, built in order from the campaigns' results."""
 
-    def __init__(self, results: dict[str, CampaignResults], out_dir: Path):
+    def __init__(self, results: dict[str, CampaignResults], out_dir: Path, peers_record: Path | None = None):
+        self.peers_record = peers_record
         self.ref = thesis_reference()
         self.results = results
         self.fig_dir = out_dir / "figures"
@@ -1167,6 +1169,10 @@ class ThesisReport:
         more, plotted = accuracy_section(self.results["accuracy"], self.fig_dir)
         self.add(*more)
         self.made += plotted
+        if self.peers_record is not None:
+            more, plotted = peers_section(self.peers_record, self.fig_dir)
+            self.add(*more)
+            self.made += plotted
         self.explanations()
         self.metadata()
         out_dir.mkdir(parents=True, exist_ok=True)
@@ -1175,10 +1181,13 @@ class ThesisReport:
         return [out_dir / "thesis.md", out_dir / "thesis.html", *(p.path for p in self.made)]
 
 
-def build_thesis_report(results: dict[str, CampaignResults], out_dir: Path) -> tuple[list[Path], list[figs.Plotted]]:
+def build_thesis_report(
+    results: dict[str, CampaignResults], out_dir: Path, peers_record: Path | None = None
+) -> tuple[list[Path], list[figs.Plotted]]:
     """Write thesis.md, thesis.html and figures/ into ``out_dir``; returns the files
-    (report first) and the figures with how many points each plots."""
-    report = ThesisReport(results, out_dir)
+    (report first) and the figures with how many points each plots. ``peers_record``: the
+    table bench_peers.py leaves, for the section beyond the thesis."""
+    report = ThesisReport(results, out_dir, peers_record)
     return report.build(out_dir), report.made
 
 
@@ -1186,4 +1195,5 @@ def build(campaign_dir: Path, results_root: Path, out_dir: Path, *, run: bool = 
     """make report: compute what is missing (cached by job id), then write the report."""
     if run:
         compute(campaign_dir, results_root, workers=workers, progress=progress)
-    return build_thesis_report(load_results(campaign_dir, results_root), out_dir)
+    peers = campaign_dir.resolve().parent / "benchmarks" / "figures" / "peers-relaxation.csv"
+    return build_thesis_report(load_results(campaign_dir, results_root), out_dir, peers)

@@ -179,3 +179,25 @@ def test_results_of_another_model_version_are_refused(tmp_path, monkeypatch):
     monkeypatch.setattr("fibrerun.reports.thesis.MODEL_VERSION", "999")
     with pytest.raises(MissingResults, match=f"computed by model version {MODEL_VERSION}, this is 999"):
         load_results(tmp_path, results, names=("tiny",))
+
+
+def test_the_peers_section_shows_the_record_bench_peers_leaves(tmp_path):
+    from fibrerun.reports.document import Figure, Table
+    from fibrerun.reports.peers import peers_section
+
+    record = tmp_path / "peers-relaxation.csv"
+    record.write_text(
+        "# bench_peers.py, 2026-12-16, vm\ncode,N,error,wall_s,steps\nfibrerun,40,-0.0077,0.013,800\n"
+        '"cytosim, dt 0.001",40,-0.0713,0.13,2000\n'
+    )
+    record.with_suffix(".png").write_bytes(b"\x89PNG fake")
+    blocks, plotted = peers_section(record, tmp_path / "figures")
+    table = next(b for b in blocks if isinstance(b, Table))
+    assert table.rows == [
+        ["fibrerun", "40", "-0.77 %", "0.013", "800"],
+        ["cytosim, dt 0.001", "40", "-7.13 %", "0.130", "2000"],
+    ]
+    figure = next(b for b in blocks if isinstance(b, Figure))
+    assert figure.path.read_bytes() == b"\x89PNG fake" and plotted[0].points == 2
+    missing, none = peers_section(tmp_path / "absent.csv", tmp_path / "figures")
+    assert none == [] and "bench_peers.py --out" in missing[-1].text
