@@ -1,4 +1,14 @@
-"""Jeffery's rigid ellipsoid in simple shear (Eqs. 1.1-1.4), the rigid-fibre benchmark."""
+"""Jeffery's rigid ellipsoid in simple shear (Eqs. 1.1-1.4), the rigid-fibre benchmark, in the
+plane and in three dimensions.
+
+The axis p = (sin theta sin phi, sin theta cos phi, cos theta): theta from the vorticity axis z,
+phi in the x-y plane clockwise from +y (the thesis's phi). In U = (y, 0, 0), phi turns as in the
+plane whatever theta, and theta follows from the orbit constant C (Jeffery 1922):
+
+    tan theta = C r_e / sqrt(r_e^2 cos^2 phi + sin^2 phi),
+
+C = infinity in the shear plane, 0 along the vorticity axis.
+"""
 
 from __future__ import annotations
 
@@ -42,6 +52,27 @@ class Jeffery:
         if tau_rest < 0.0:
             tau_rest += math.pi
         return (turns * math.pi + tau_rest) * (self.r_e**2 + 1.0) / self.r_e
+
+    def theta(self, phi_deg, orbit_constant: float):
+        """theta (degrees) of the orbit of constant C at phi (degrees)."""
+        phi = np.radians(phi_deg)
+        return np.degrees(
+            np.arctan(orbit_constant * self.r_e / np.sqrt(self.r_e**2 * np.cos(phi) ** 2 + np.sin(phi) ** 2))
+        )
+
+    def orbit_constant(self, theta_deg, phi_deg):
+        """C of the orbit through (theta, phi), degrees."""
+        theta, phi = np.radians(theta_deg), np.radians(phi_deg)
+        return np.tan(theta) * np.sqrt(self.r_e**2 * np.cos(phi) ** 2 + np.sin(phi) ** 2) / self.r_e
+
+    def axis_rate(self, p):
+        """dp/dt* of the unit axis p (3,) in U = (y, 0, 0): Jeffery's ``W p + lambda (E p - (p.E p) p)``,
+        lambda = (r_e^2 - 1) / (r_e^2 + 1)."""
+        p = np.asarray(p, dtype=float)
+        lam = (self.r_e**2 - 1.0) / (self.r_e**2 + 1.0)
+        spin = np.array([0.5 * p[1], -0.5 * p[0], 0.0])  # W p, W = (g - g^T) / 2, g_xy = 1
+        strain = np.array([0.5 * p[1], 0.5 * p[0], 0.0])  # E p
+        return spin + lam * (strain - (p @ strain) * p)
 
 
 def chain_axis_ratio(elements: int) -> float:
