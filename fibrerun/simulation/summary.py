@@ -27,6 +27,7 @@ from fibrerun.kernels.guard import (
 from fibrerun.kernels.implicit import SINGULAR
 from fibrerun.kernels.layout import REJECTED, STEPS, X, Y
 from fibrerun.kernels.stepping import DIVERGED, STOPPED
+from fibrerun.physics.flows import SHEAR
 from fibrerun.scenes.resolve import ResolvedScene
 from fibrerun.simulation.results import NumericalInstability
 from fibrerun.version import __version__
@@ -112,7 +113,8 @@ SUMMARY: tuple[Field, ...] = (
         "centroid_lag",
         F,
         "fibre lengths",
-        "the centroid's lag behind the fluid at its start height, (y_c0 t - (x_c - x_c0)) / L",
+        "the centroid's lag behind the fluid at its start height, (y_c0 t - (x_c - x_c0)) / L, in the thesis's "
+        "shear (None in other flows)",
         "centroid lag",
     ),
     Field("t_final", F, "t*", "where the run ended"),
@@ -237,7 +239,9 @@ def summarise(
         "max_profile_pct": 100.0 * float(extremes[PROFILE_MAX]),
         "strain_min": _finite_or_none(extremes[STRAIN_MIN]),
         "strain_max": _finite_or_none(extremes[STRAIN_MAX]),
-        "centroid_lag": centroid_lag(initial[X], initial[Y], outcome.state[X], outcome.t_final, resolved.fibre_length),
+        "centroid_lag": centroid_lag(initial[X], initial[Y], outcome.state[X], outcome.t_final, resolved.fibre_length)
+        if plan.flow.kind == SHEAR
+        else None,
         "t_final": outcome.t_final,
         "steps_rejected": int(outcome.counters[REJECTED]),
         "element_steps": steps * resolved.elements,

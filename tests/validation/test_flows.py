@@ -117,6 +117,7 @@ def test_the_general_flow_code_with_the_thesis_shear_gives_its_crossings(integra
     assert thesis.plan.flow.kind != general.plan.flow.kind
     a, b = run_scene(thesis).summary, run_scene(general).summary
     assert [a[f"t{k}"] for k in (90, 180, 270, 360)] == [b[f"t{k}"] for k in (90, 180, 270, 360)]
+    assert a["centroid_lag"] is not None and b["centroid_lag"] is None  # a reading of the thesis's shear only
     assert a["max_relative_speed"] == b["max_relative_speed"]
 
 
