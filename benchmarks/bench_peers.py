@@ -40,8 +40,8 @@ import numpy as np
 
 from fibrerun import load_scene, run_scene
 from fibrerun.kernels.geometry import chord_deflection
-
-BETA = 4.730040744862704
+from fibrerun.physics.buckling import FREE_FREE_BETA as BETA
+from fibrerun.physics.buckling import chain_relaxation_rate
 
 
 def fitted_rate(t: np.ndarray, deflection: np.ndarray, relaxation: float) -> float:
@@ -62,7 +62,7 @@ def fibrerun_run(n: int) -> tuple[float, float, int]:
         "record": {"every": 0.4},
     }
     resolved = load_scene(scene)
-    sigma = 2 * resolved.constants.k_b * BETA**4 / (3 * math.pi * (2 * n) ** 4)
+    sigma = chain_relaxation_rate(resolved.constants, n)
     run_scene(load_scene({**scene, "stop": {"t_end": 0.1}}))  # compile or load apart from the timing
     tic = time.perf_counter()
     result = run_scene(resolved)

@@ -9,6 +9,7 @@ from __future__ import annotations
 import math
 
 from fibrerun._jit import inlined_kernel, kernel
+from fibrerun.kernels.bonds import fluid_at
 
 
 @inlined_kernel
@@ -91,11 +92,11 @@ def flow_profile(y):
 def max_relative_speed(x, y, u, v, flow):
     """Largest element speed relative to the fluid (Sec. 3.4: U = y, V = 0), in a_o G;
     ``flow = (g_xx, g_xy, g_yx, g_yy, spin)`` (``fibrerun.physics.flows``)."""
-    gxx, gxy, gyx, gyy = flow[0], flow[1], flow[2], flow[3]
     largest = 0.0
     for i in range(y.size):
-        du = u[i] - (gxx * x[i] + gxy * y[i])
-        dv = v[i] - (gyx * x[i] + gyy * y[i])
+        uf, vf, _ = fluid_at(x[i], y[i], True, flow)
+        du = u[i] - uf
+        dv = v[i] - vf
         s = math.sqrt(du * du + dv * dv)
         if s > largest:
             largest = s
@@ -119,7 +120,7 @@ def max_tip_edge_slip_x(x, y, u, w, flow):
         length = math.sqrt(rx * rx + ry * ry)
         rx /= length
         ry /= length
-        slip = abs(u[k] - w[k] * ry - (flow[0] * (x[k] + rx) + flow[1] * (y[k] + ry)))
+        slip = abs(u[k] - w[k] * ry - fluid_at(x[k] + rx, y[k] + ry, True, flow)[0])
         if slip > largest:
             largest = slip
     return largest

@@ -17,6 +17,10 @@ bending mode turning unstable. For slender-body drag (r = 1/2, zeta_perp = 8 pi 
 eta is Young and Shelley's (2007) 8 pi mu L^4 / (EI c), buckling at 153.2; the bead chain's
 drag is isotropic (r = 1, zeta = 3 pi per a_o, EI = 2 k_b*, L = 2N), so its eta is
 ``192 N^4 / k_el`` for a solid fibre (``chain_eta``).
+
+Also the elastica's relaxation in a quiescent fluid: a slightly bent free filament decays by its
+first free-free mode at ``sigma = EI beta^4 / (zeta L^4)``, cos beta cosh beta = 1
+(``chain_relaxation_rate``).
 """
 
 from __future__ import annotations
@@ -72,7 +76,32 @@ def buckling_threshold(drag_ratio: float, points: int = 201, low: float = 10.0, 
     return 0.5 * (low + high)
 
 
+def chain_elastica(constants: ElementConstants, elements: int) -> tuple[float, float, float]:
+    """The bead chain as an elastica, (EI, zeta, L): EI = 2 k_b* (a bond's torque k_b* Delta theta
+    over its length 2), isotropic drag zeta = 3 pi per a_o (6 pi per element of length 2), L = 2N."""
+    return 2.0 * constants.k_b, 3.0 * np.pi, 2.0 * elements
+
+
 def chain_eta(constants: ElementConstants, elements: int) -> float:
-    """The bead chain's elasto-viscous number zeta L^4 / EI at rate 1: zeta = 3 pi (6 pi per
-    element of length 2), L = 2N, EI = 2 k_b*."""
-    return 3.0 * np.pi * (2.0 * elements) ** 4 / (2.0 * constants.k_b)
+    """The bead chain's elasto-viscous number zeta L^4 / EI at rate 1."""
+    ei, zeta, length = chain_elastica(constants, elements)
+    return zeta * length**4 / ei
+
+
+def free_free_root() -> float:
+    """beta of the first free-free bending mode, cos beta cosh beta = 1 (4.7300), by Newton's method."""
+    beta = 4.7
+    for _ in range(50):
+        f = np.cos(beta) * np.cosh(beta) - 1.0
+        beta -= f / (np.cos(beta) * np.sinh(beta) - np.sin(beta) * np.cosh(beta))
+    return float(beta)
+
+
+FREE_FREE_BETA = free_free_root()
+
+
+def chain_relaxation_rate(constants: ElementConstants, elements: int) -> float:
+    """The rate sigma = EI beta^4 / (zeta L^4) at which a slightly bent free chain relaxes in a
+    quiescent fluid by its first free-free mode, in the continuum limit (units of the scene's G)."""
+    ei, zeta, length = chain_elastica(constants, elements)
+    return ei * FREE_FREE_BETA**4 / (zeta * length**4)

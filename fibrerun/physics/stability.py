@@ -42,11 +42,14 @@ def auto_dt(scheme: str, constants: ElementConstants, effects: Iterable[str]) ->
     effects = frozenset(effects)
     if scheme == "thesis":
         return AUTO_SAFETY * min(explicit_bounds(constants, effects).values(), default=AUTO_IMPLICIT_DT)
-    relax = min(relaxation_times(constants)) if "inertia" in effects else math.inf
-    return min(AUTO_IMPLICIT_DT, relax / 20.0)
+    return min(AUTO_IMPLICIT_DT, _fastest_relaxation(constants, effects) / 20.0)
 
 
 def rigid_dt(constants: ElementConstants, effects: Iterable[str]) -> float:
     """The rigid model's RK4 step: a quarter of the fastest relaxation time, at most 0.01."""
-    relax = min(relaxation_times(constants)) if "inertia" in frozenset(effects) else math.inf
-    return min(0.01, relax / 4.0)
+    return min(0.01, _fastest_relaxation(constants, effects) / 4.0)
+
+
+def _fastest_relaxation(constants: ElementConstants, effects: Iterable[str]) -> float:
+    """The shorter drag relaxation time of the inertia (t*), infinite without inertia."""
+    return min(relaxation_times(constants)) if "inertia" in frozenset(effects) else math.inf

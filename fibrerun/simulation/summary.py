@@ -156,11 +156,7 @@ def checked(row: dict[str, Any], keys: Iterable[str]) -> dict[str, Any]:
     keys = tuple(keys)
     extra, missing = set(row) - set(keys), set(keys) - set(row)
     if extra or missing:
-        raise UnknownKeys(
-            f"unknown keys {sorted(extra)}" * bool(extra)
-            + " " * bool(extra and missing)
-            + f"missing keys {sorted(missing)}" * bool(missing)
-        )
+        raise UnknownKeys(f"unknown keys {sorted(extra)}, missing keys {sorted(missing)}")
     return row
 
 

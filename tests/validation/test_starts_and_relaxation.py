@@ -15,19 +15,12 @@ import pytest
 from fibrerun import SceneError, load_scene, run_scene
 from fibrerun.kernels.geometry import chord_deflection
 from fibrerun.kernels.layout import THETA, X, Y
-
-
-def first_free_free_root() -> float:
-    """beta of cos beta cosh beta = 1 near 4.73, by Newton's method."""
-    beta = 4.7
-    for _ in range(50):
-        f = math.cos(beta) * math.cosh(beta) - 1.0
-        beta -= f / (math.cos(beta) * math.sinh(beta) - math.sin(beta) * math.cosh(beta))
-    return beta
+from fibrerun.physics.buckling import FREE_FREE_BETA, chain_relaxation_rate
 
 
 def test_the_first_free_free_root():
-    assert first_free_free_root() == pytest.approx(4.7300, abs=5e-5)
+    beta = FREE_FREE_BETA
+    assert beta == pytest.approx(4.7300, abs=5e-5) and abs(math.cos(beta) * math.cosh(beta) - 1.0) < 1e-10
 
 
 def arc(n, curvature, **start):
@@ -93,7 +86,7 @@ def test_bad_starts_name_the_key(start, key, words):
 def relaxation_rate(n: int) -> tuple[float, float]:
     """(measured, continuum) decay rate of a slightly bent chain of n elements, quiescent,
     inextensible, overdamped; k_el chosen so that the continuum rate is 0.05."""
-    beta = first_free_free_root()
+    beta = FREE_FREE_BETA
     k_el = 0.05 * 3 * math.pi * (2 * n) ** 4 / (2 * (math.pi / 8) * beta**4)  # EI = 2 k_b*, k_b* = pi/8 k_el
     scene = {
         "fibre": {"elements": n, "k_el": k_el, "Re_p": 0.01},
@@ -105,7 +98,8 @@ def relaxation_rate(n: int) -> tuple[float, float]:
         "record": {"every": 1.0},
     }
     resolved = load_scene(scene)
-    continuum = 2 * resolved.constants.k_b * beta**4 / (3 * math.pi * (2 * n) ** 4)
+    continuum = chain_relaxation_rate(resolved.constants, n)
+    assert continuum == pytest.approx(0.05, rel=1e-12)
     traj = run_scene(resolved).trajectory
     deflection = np.array([chord_deflection(traj.x[i], traj.y[i]) for i in range(traj.t.size)])
     late = traj.t >= 20.0  # one relaxation time on: the third mode has decayed by e^-29
