@@ -1,9 +1,11 @@
 """Regime maps at sweep speed (issue 16), measured side by side in one run.
 
 1. The held-out sweep: 200 runs of N = 20, k_el over four decades (1e3 to 1e7), one turn each
-   from upright, li-bdf2 at dt = 0.01, with dt: auto beside it; wall time of ``fibrerun
-   campaign`` on 2 local workers, cluster start-up included (a fresh process each, kernels
-   already in the disk cache).
+   from upright, li-bdf2 at dt = 0.01; beside it the same runs stopped once classified
+   (``stop.classified``), on worker processes (``--processes``) rather than threads, and at
+   dt: auto; wall time of ``fibrerun campaign`` on 2 local workers, cluster start-up included
+   (a fresh process each, kernels already in the disk cache), each variant run ``--repeats``
+   times in turn, and whether the early stop reads the whole turn's classes.
 2. The regime map, ``campaigns/regimes-10k.yaml`` (10 000 runs, N = 10 to 100, mu_bar over four
    decades; li-euler with error-controlled steps), or ``--map-runs`` of its jobs, on a local
    cluster of 2 workers, then on an external dask scheduler (``dask scheduler`` with ``dask
@@ -98,17 +100,49 @@ def external_cluster(workers: int):
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--map-runs", type=int, default=10000, help="jobs of regimes-10k.yaml to run (all: 10000)")
+    parser.add_argument("--repeats", type=int, default=3, help="runs of each sweep variant, in turn")
     args = parser.parse_args()
     print(f"# {os.cpu_count()} cores; each line a fresh fibrerun process, kernels in the disk cache")
     with tempfile.TemporaryDirectory() as tmp:
         tmp = Path(tmp)
-        for dt in (0.01, "auto"):
-            spec = {**SWEEP, "base": {**SWEEP["base"], "integrator": {**SWEEP["base"]["integrator"], "dt": dt}}}
-            path = tmp / f"sweep-{dt}.yaml"
-            path.write_text(yaml.safe_dump(spec, sort_keys=False))
-            subprocess.run([str(BIN / "fibrerun"), "warm", str(path)], check=True, capture_output=True)
-            wall = campaign([str(path), "--out", str(tmp / f"sweep-{dt}"), "--workers", "2"])
-            print(f"200-run sweep (N = 20, li-bdf2, dt = {dt}): {wall:.1f} s on 2 local workers")
+        variants = {  # name: (dt, stop, extra arguments)
+            "dt = 0.01, threads": (0.01, {"angle_deg": 360}, []),
+            "dt = 0.01, stopped once classified": (0.01, {"angle_deg": 360, "classified": True}, []),
+            "dt = 0.01, worker processes": (0.01, {"angle_deg": 360}, ["--processes"]),
+        }
+        walls: dict[str, list[float]] = {name: [] for name in variants}
+        for repeat in range(args.repeats):
+            for k, (name, (dt, stop, extra)) in enumerate(variants.items()):
+                spec = {**SWEEP, "base": {**SWEEP["base"], "stop": stop}}
+                spec["base"]["integrator"] = {**SWEEP["base"]["integrator"], "dt": dt}
+                path = tmp / f"sweep-{k}.yaml"
+                path.write_text(yaml.safe_dump(spec, sort_keys=False))
+                if repeat == 0:
+                    subprocess.run([str(BIN / "fibrerun"), "warm", str(path)], check=True, capture_output=True)
+                out = str(tmp / f"sweep-{k}-{repeat}")
+                walls[name].append(campaign([str(path), "--out", out, "--workers", "2", *extra]))
+        for name, times in walls.items():
+            print(
+                f"200-run sweep (N = 20, li-bdf2, {name}): {min(times):.1f} s fastest, "
+                f"{sorted(times)[len(times) // 2]:.1f} s median of {len(times)}, on 2 local workers"
+            )
+        import pandas as pd
+
+        whole, early = (
+            pd.read_parquet(tmp / f"sweep-{k}-0" / "results.parquet").set_index("fibre.youngs_modulus").sort_index()
+            for k in (0, 1)
+        )
+        same = int((whole["orbit_class"] == early["orbit_class"]).sum())
+        print(
+            f"stopped once classified: the whole turn's class in {same} of {len(whole)}, "
+            f"{(early['steps'] / whole['steps']).mean():.2f} of the steps"
+        )
+        spec = {**SWEEP, "base": {**SWEEP["base"], "integrator": {**SWEEP["base"]["integrator"], "dt": "auto"}}}
+        path = tmp / "sweep-auto.yaml"
+        path.write_text(yaml.safe_dump(spec, sort_keys=False))
+        subprocess.run([str(BIN / "fibrerun"), "warm", str(path)], check=True, capture_output=True)
+        wall = campaign([str(path), "--out", str(tmp / "sweep-auto"), "--workers", "2"])
+        print(f"200-run sweep (N = 20, li-bdf2, dt = auto): {wall:.1f} s on 2 local workers")
 
         text = (ROOT / "campaigns" / "regimes-10k.yaml").read_text()
         spec = yaml.safe_load(text)
@@ -119,17 +153,17 @@ def main() -> None:
         runs = len(spec["sweep"]["fibre.elements"]) * 1000
         local = campaign([str(map_path), "--out", str(tmp / "map-local"), "--workers", "2"])
         print(f"regime map, {runs} runs: {local:.0f} s on 2 local workers ({1e3 * local / runs:.1f} ms a run)")
-        walls = {}
+        scheduler_walls = {}
         for workers in (1, 2):
             with external_cluster(workers) as address:
-                walls[workers] = campaign(
+                scheduler_walls[workers] = campaign(
                     [str(map_path), "--out", str(tmp / f"map-ext-{workers}"), "--scheduler", address]
                 )
-            print(f"regime map, {runs} runs: {walls[workers]:.0f} s on an external scheduler, {workers} worker(s)")
-        speedup = walls[1] / walls[2]
+            print(
+                f"regime map, {runs} runs: {scheduler_walls[workers]:.0f} s on an external scheduler, {workers} worker(s)"
+            )
+        speedup = scheduler_walls[1] / scheduler_walls[2]
         print(f"speed-up from 1 to 2 external workers: {speedup:.2f} ({speedup / 2:.2f} per worker)")
-        import pandas as pd
-
         rows = {
             name: pd.read_parquet(tmp / name / "results.parquet").sort_values("job_id")
             for name in ("map-local", "map-ext-2")

@@ -1,7 +1,7 @@
 """The ``fibrerun`` command.
 
 - ``fibrerun run SCENE.yaml [--json] [--out DIR]`` runs one scene;
-- ``fibrerun campaign FILE [--dry-run] [--workers N] [--scheduler ADDRESS] [--out DIR] [--force]``
+- ``fibrerun campaign FILE [--dry-run] [--workers N] [--processes] [--scheduler ADDRESS] [--out DIR] [--force]``
   runs a campaign on dask;
 - ``fibrerun status DIR`` summarises a results folder;
 - ``fibrerun warm [FILE ...]`` compiles the kernels the files need, ahead of their runs;
@@ -164,6 +164,7 @@ def _cmd_campaign(args) -> int:
             list(zip(campaigns, stores)),
             workers=args.workers,
             scheduler=args.scheduler,
+            processes=args.processes,
             force=args.force,
             progress=not args.no_progress and sys.stderr.isatty(),
             batch_cost=args.batch_cost,
@@ -295,7 +296,12 @@ def build_parser() -> argparse.ArgumentParser:
     camp = sub.add_parser("campaign", help="run a campaign (a series of scenes) on dask")
     camp.add_argument("file", nargs="+", help="campaign YAML file(s); several share one cluster, longest jobs first")
     camp.add_argument("--dry-run", action="store_true", help="list the jobs and their estimated cost; run nothing")
-    camp.add_argument("--workers", type=int, default=None, help="LocalCluster worker processes (default: one per core)")
+    camp.add_argument(
+        "--workers", type=int, default=None, help="local workers, threads of this process (default: one per core)"
+    )
+    camp.add_argument(
+        "--processes", action="store_true", help="local workers as separate processes (each job isolated; slower start)"
+    )
     camp.add_argument("--scheduler", metavar="ADDRESS", help="run on an existing dask cluster instead")
     camp.add_argument(
         "--out", metavar="DIR", help="results folder of a single campaign (default: RESULTS/<campaign name>)"

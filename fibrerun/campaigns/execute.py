@@ -1,10 +1,18 @@
-"""Running a campaign's jobs on dask: a LocalCluster of processes, or an existing cluster.
+"""Running a campaign's jobs on dask: a LocalCluster of threads (or of processes), or an
+existing cluster.
 
+- A LocalCluster's workers are threads of the client's process by default: the kernels
+  release the GIL, so they run in parallel, and the workers share the client's compiled
+  kernels; a campaign of small jobs then starts in a fraction of a second rather than the
+  seconds that worker processes take to import fibrerun and load the kernels. Worker
+  processes (``processes=True``) isolate the jobs from each other and from the client; they
+  start in the background while the client plans the tasks and compiles the kernels.
 - Kernels are compiled once in the client before any job starts, then loaded by the workers
-  (a LocalCluster's all at once, since they share the client's cache; an external cluster's
-  one at a time, since they may compile into a shared folder), so no two compile at once.
-- Jobs that the thesis scheme can advance together (same N, dt, effects: ``batch_key``) go
-  to one task as one batched kernel, up to ``MAX_LANES`` fibres; other jobs shorter than
+  (a local cluster's by their first task, since they share the client's cache; an external
+  cluster's one worker at a time, since they may compile into a shared folder), so no two
+  compile at once.
+- Jobs that a scheme can advance together (same N, dt, effects: ``batch_key``) go to one
+  task as one batched kernel, up to ``MAX_LANES`` fibres; other jobs shorter than
   ``batch_cost`` are grouped so that each task outlasts the scheduler's overhead; groups are
   split while there are fewer tasks than workers; tasks go longest first (estimated
   element-steps).
@@ -22,6 +30,7 @@ import logging
 import sys
 from collections import Counter
 from collections.abc import Callable
+from concurrent.futures import Future, ThreadPoolExecutor
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -67,10 +76,11 @@ def _resolve(job_id: str, scene: dict):
 
 
 def run_job(job_id: str, trial: str, params: dict, scene: dict) -> dict[str, Any]:
-    """Run one job (worker side). Never raises: a failure is a row with status ``failed``."""
+    """Run one job (worker side). Never raises: a failure is a row with status ``failed``, a
+    divergence one with ``diverged`` (and no warning: the row says it)."""
     from fibrerun.simulation import run_scene
 
-    return _job_row(job_id, trial, lambda: run_scene(_resolve(job_id, scene)))
+    return _job_row(job_id, trial, lambda: run_scene(_resolve(job_id, scene), warn=False))
 
 
 def run_batch(specs: list[tuple], max_lanes: int | None = None) -> list[dict[str, Any]]:
@@ -82,7 +92,7 @@ def run_batch(specs: list[tuple], max_lanes: int | None = None) -> list[dict[str
         started = _now()
         try:
             resolved = [_resolve(spec[0], spec[3]) for spec in specs]
-            results = run_scenes(resolved, *([max_lanes] if max_lanes else []))
+            results = run_scenes(resolved, *([max_lanes] if max_lanes else []), warn=False)
         except Exception:  # find out which job it was: run them one by one
             pass
         else:
@@ -165,8 +175,9 @@ def _split(ordered: list[Job], count: int) -> list[list[Job]]:
 def kernel_representatives(groups: list[list[Job]], max_lanes: int | None = None) -> list[tuple[dict, bool]]:
     """One (scene, batched) pair per distinct compiled kernel among the tasks, by the
     schemes' own ``kernel_key``: ``batched`` where ``run_scenes`` (with ``max_lanes``) will
-    give a job's batch key a block (the block kernel is compiled for its N)."""
-    from fibrerun.simulation import MAX_LANES, batch_key, batched_block, kernel_key, lane_blocks
+    give a job's batch key a block (the thesis scheme's block kernel is compiled for its N),
+    and the lone kernel beside it, which a block's last fibres go on with."""
+    from fibrerun.simulation import MAX_LANES, batch_key, batched_block, block_min, kernel_key, lane_blocks
 
     width = max_lanes or MAX_LANES
     seen: dict[tuple, tuple[dict, bool]] = {}
@@ -175,9 +186,12 @@ def kernel_representatives(groups: list[list[Job]], max_lanes: int | None = None
         for job in group:
             key_of_batch = batch_key(job.resolved)
             batched = key_of_batch is not None and any(
-                batched_block(size, width) for size in lane_blocks(sharing[key_of_batch], width)
+                batched_block(size, width, block_min(job.resolved))
+                for size in lane_blocks(sharing[key_of_batch], width)
             )
-            seen.setdefault(kernel_key(job.resolved, batched), (job.resolved.scene.model_dump(mode="json"), batched))
+            scene = job.resolved.scene.model_dump(mode="json")
+            for kind in {batched, False}:
+                seen.setdefault(kernel_key(job.resolved, kind), (scene, kind))
     return list(seen.values())
 
 
@@ -192,15 +206,55 @@ class CampaignRun:
     campaign: Campaign | None = None
 
 
-def _open_client(workers: int | None, scheduler: str | None):
-    from dask.distributed import Client, LocalCluster
+class _Cluster:
+    """The dask client, opened in a background thread from the first round on, and closed once."""
 
-    if scheduler:
-        return Client(scheduler, timeout="30s"), None
-    cluster = LocalCluster(
-        n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=":0", silence_logs=logging.ERROR
-    )
-    return Client(cluster), cluster
+    def __init__(self, workers: int | None, scheduler: str | None, processes: bool = False):
+        from dask.system import CPU_COUNT
+
+        self.local = scheduler is None
+        self._workers = workers or CPU_COUNT
+        self._scheduler = scheduler
+        self._processes = processes
+        self._pool = ThreadPoolExecutor(1, thread_name_prefix="fibrerun-cluster")
+        self._opening: Future | None = None
+
+    def start(self) -> None:
+        if self._opening is None:
+            self._opening = self._pool.submit(self._open)
+
+    def _open(self):
+        from dask.distributed import Client, LocalCluster
+
+        if self._scheduler:
+            return Client(self._scheduler, timeout="30s"), None
+        preload = {"preload": ["fibrerun.simulation"]} if self._processes else {}  # imported while the client compiles
+        cluster = LocalCluster(
+            n_workers=self._workers,
+            threads_per_worker=1,
+            processes=self._processes,
+            dashboard_address=":0",
+            silence_logs=logging.ERROR,
+            **preload,
+        )
+        return Client(cluster), cluster
+
+    @property
+    def client(self):
+        self.start()
+        assert self._opening is not None
+        return self._opening.result()[0]
+
+    @property
+    def workers(self) -> int:
+        """How many workers take tasks (a LocalCluster's without waiting for them to start)."""
+        return self._workers if self.local else len(self.client.scheduler_info()["workers"])
+
+    def close(self) -> None:
+        opening, self._opening = self._opening, None
+        self._pool.shutdown()
+        if opening is not None and opening.exception() is None:
+            _close(*opening.result())
 
 
 def run_campaign(campaign: Campaign, store: ResultStore, **options) -> CampaignRun:
@@ -214,6 +268,7 @@ def run_campaigns(
     *,
     workers: int | None = None,
     scheduler: str | None = None,
+    processes: bool = False,
     force: bool = False,
     progress: bool = True,
     batch_cost: float = DEFAULT_BATCH_COST,
@@ -224,7 +279,8 @@ def run_campaigns(
 
     A job that two campaigns share (the same scene) runs once; its row goes to each
     campaign's store. Each results folder is held for the run (``StoreBusy`` if another
-    live run holds it). ``max_lanes`` caps the fibres of one batched kernel call (1: none
+    live run holds it). Without a ``scheduler``, ``workers`` threads of this process run the
+    jobs (``processes``: worker processes). ``max_lanes`` caps the fibres of one batched kernel call (1: none
     batched; default ``fibrerun.simulation.MAX_LANES``). Returns each campaign's
     ``CampaignRun`` by name.
     """
@@ -235,6 +291,7 @@ def run_campaigns(
             list(campaigns),
             workers=workers,
             scheduler=scheduler,
+            processes=processes,
             force=force,
             progress=progress,
             batch_cost=batch_cost,
@@ -244,7 +301,7 @@ def run_campaigns(
 
 
 def _run_locked(
-    campaigns, *, workers, scheduler, force, progress, batch_cost, max_lanes, say
+    campaigns, *, workers, scheduler, processes, force, progress, batch_cost, max_lanes, say
 ) -> dict[str, CampaignRun]:
     """Run the missing jobs; then, for refined campaigns, each next round (``Campaign.
     refinement_jobs``) on the same cluster, until none is left or ``max_rounds`` is reached."""
@@ -254,14 +311,13 @@ def _run_locked(
         reports[campaign.name] = CampaignRun(campaign=campaign)
         store.prepare(campaign.text)
         _add_missing(owners, campaign, store, list(campaign.jobs), reports[campaign.name], force)
-    client = cluster = None
+    cluster = _Cluster(workers, scheduler, processes)
     try:
         rounds = 0
         while True:
             if owners:
-                if client is None:
-                    client, cluster = _open_client(workers, scheduler)
-                if not _run_round(client, cluster, campaigns, owners, reports, progress, batch_cost, max_lanes, say):
+                cluster.start()
+                if not _run_round(cluster, campaigns, owners, reports, progress, batch_cost, max_lanes, say):
                     break
             rounds += 1
             grown = _next_round(campaigns, reports, rounds, force)
@@ -269,8 +325,7 @@ def _run_locked(
                 break
             owners = grown
     finally:
-        if client is not None:
-            _close(client, cluster)
+        cluster.close()
     return reports
 
 
@@ -306,15 +361,16 @@ def _next_round(
     return owners if grown else None
 
 
-def _run_round(client, cluster, campaigns, owners, reports, progress, batch_cost, max_lanes, say) -> bool:
-    """Run the jobs of ``owners`` on the client, writing each row to its campaigns' stores;
+def _run_round(cluster: _Cluster, campaigns, owners, reports, progress, batch_cost, max_lanes, say) -> bool:
+    """Run the jobs of ``owners`` on the cluster, writing each row to its campaigns' stores;
     False if interrupted."""
     from dask.distributed import as_completed
 
     todo = [entries[0][2] for entries in owners.values()]
-    groups = batches(todo, batch_cost, len(client.scheduler_info()["workers"]), max_lanes)
+    groups = batches(todo, batch_cost, cluster.workers, max_lanes)
     representatives = kernel_representatives(groups, max_lanes)
     warm_kernels(representatives)  # compile here, once: workers only load the cache
+    client = cluster.client
 
     names = ", ".join(c.name for c, _ in campaigns)
     bar = tqdm(
@@ -328,9 +384,7 @@ def _run_round(client, cluster, campaigns, owners, reports, progress, batch_cost
     )
     failures = 0
     try:
-        if cluster is not None:  # local workers share the client's cache: they only load, all at once
-            client.run(warm_kernels, representatives)
-        else:  # a remote cluster's workers may compile into a shared folder: one at a time
+        if not cluster.local:  # a remote cluster's workers may compile into a shared folder: one at a time
             for address in client.scheduler_info()["workers"]:
                 client.run(warm_kernels, representatives, workers=[address])
         window = max(2, 2 * len(client.scheduler_info()["workers"]))
@@ -340,6 +394,7 @@ def _run_round(client, cluster, campaigns, owners, reports, progress, batch_cost
         for spec in [s for _, s in zip(range(window), queue)]:
             pending.add(client.submit(run_batch, spec, max_lanes, pure=False, retries=1))
         for future in pending:
+            rows: dict[tuple[int, int], tuple[Campaign, ResultStore, list]] = {}  # a task's rows by store, one file
             for result in future.result():
                 for campaign, store, job in owners[result["row"]["job_id"]]:
                     row = {
@@ -349,13 +404,9 @@ def _run_round(client, cluster, campaigns, owners, reports, progress, batch_cost
                         "trial": job.trial,
                         **scene_row(job.resolved.scene),
                     }
-                    metadata = {
-                        "campaign": campaign.name,
-                        "campaign_hash": campaign.hash,
-                        "campaign_source": campaign.source,
-                        "campaign_text": campaign.text,
-                    }
-                    store.write(row, metadata, result["trajectory"])
+                    rows.setdefault((id(campaign), id(store)), (campaign, store, []))[2].append(
+                        (row, result["trajectory"])
+                    )
                     reports[campaign.name].statuses[job.id] = row["status"]
                     if row["status"] != "ok":
                         failures += 1
@@ -367,8 +418,16 @@ def _run_round(client, cluster, campaigns, owners, reports, progress, batch_cost
                 bar.update(1)
                 bar.set_postfix(failed=failures)
             nxt = next(queue, None)
-            if nxt is not None:
+            if nxt is not None:  # before the writing, so that no worker waits for it
                 pending.add(client.submit(run_batch, nxt, max_lanes, pure=False, retries=1))
+            for campaign, store, written in rows.values():
+                metadata = {
+                    "campaign": campaign.name,
+                    "campaign_hash": campaign.hash,
+                    "campaign_source": campaign.source,
+                    "campaign_text": campaign.text,
+                }
+                store.write_rows(written, metadata)
     except KeyboardInterrupt:
         for report in reports.values():
             report.interrupted = True

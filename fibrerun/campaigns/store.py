@@ -2,9 +2,14 @@
 
 Layout of a results folder::
 
-    DIR/results.parquet/<job id>.parquet   one row each (pandas.read_parquet(DIR/results.parquet))
+    DIR/results.parquet/<job id>.parquet   a task's rows, one per job (pandas.read_parquet(DIR/results.parquet));
+    DIR/results.parquet/<job id>+<k>.parquet   named by its first job, with k more
     DIR/trajectories/<job id>.parquet      recorded frames, where a scene records them
     DIR/campaign.yaml                      the campaign file as run
+
+A task's rows go to one file (a file's fixed cost, about 5 ms here, once a task rather than
+once a job); a job run again leaves the file of its earlier row, which is rewritten without
+it. Should a crash come between the two, ``read`` keeps each job's latest row.
 
 Every file is written by the client alone, atomically (a ``.name.tmp`` then ``os.replace``;
 readers skip names starting with ``.`` or ``_``), with one explicit Arrow schema made from the typed fields: the job, the scene's parameters as
@@ -23,7 +28,7 @@ import types
 import typing
 import warnings
 from collections import Counter
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -103,9 +108,9 @@ TIMES: tuple[Field, ...] = (Field("started_at", _TS, "UTC"), Field("finished_at"
 def _row_fields() -> tuple[Field, ...]:
     """A result row: the job, the scene as dotted columns, the run's summary, provenance, times."""
     fields = [*JOB, *(Field(key, kind, SCENE_UNITS.get(key)) for key, kind in SCENE_COLUMNS)]
-    for field in (*SUMMARY, *PROVENANCE, *TIMES):
-        if field.name not in {f.name for f in fields}:
-            fields.append(field)
+    for column in (*SUMMARY, *PROVENANCE, *TIMES):
+        if column.name not in {f.name for f in fields}:
+            fields.append(column)
     return tuple(fields)
 
 
@@ -151,6 +156,7 @@ class ResultStore:
     """A campaign's results folder."""
 
     root: Path
+    _files: dict[str, str] | None = field(default=None, init=False, repr=False, compare=False)
 
     @property
     def results_dir(self) -> Path:
@@ -168,17 +174,62 @@ class ResultStore:
 
     def write(self, row: dict[str, Any], metadata: dict[str, str], trajectory: pa.Table | None = None) -> None:
         """Write one job's row (and frames) atomically; replaces an earlier row of that job."""
-        if trajectory is not None:
-            write_parquet_atomic(self.trajectories_dir / f"{row['job_id']}.parquet", trajectory)
-        unknown = set(row) - set(SCHEMA.names)
-        if unknown:
-            raise UnknownKeys(
-                f"the result row of job {row.get('job_id')} has keys the store does not know: "
-                f"{sorted(unknown)} (add them to fibrerun.simulation.summary.SUMMARY)"
-            )
-        full = {name: row.get(name) for name in SCHEMA.names}
-        table = pa.Table.from_pylist([full], schema=SCHEMA).replace_schema_metadata(metadata)
-        write_parquet_atomic(self.results_dir / f"{row['job_id']}.parquet", table)
+        self.write_rows([(row, trajectory)], metadata)
+
+    def write_rows(self, results: list[tuple[dict[str, Any], pa.Table | None]], metadata: dict[str, str]) -> None:
+        """Write jobs' rows to one file and each job's frames to its own, atomically; replaces
+        earlier rows of those jobs."""
+        for row, _ in results:
+            unknown = set(row) - set(SCHEMA.names)
+            if unknown:
+                raise UnknownKeys(
+                    f"the result row of job {row.get('job_id')} has keys the store does not know: "
+                    f"{sorted(unknown)} (add them to fibrerun.simulation.summary.SUMMARY)"
+                )
+        for row, trajectory in results:
+            if trajectory is not None:
+                write_parquet_atomic(self.trajectories_dir / f"{row['job_id']}.parquet", trajectory)
+        ids = [row["job_id"] for row, _ in results]
+        rows = [{name: row.get(name) for name in SCHEMA.names} for row, _ in results]
+        table = pa.Table.from_pylist(rows, schema=SCHEMA).replace_schema_metadata(metadata)
+        name = f"{ids[0]}.parquet" if len(ids) == 1 else f"{ids[0]}+{len(ids) - 1}.parquet"
+        files = self._where()
+        earlier = {files[i] for i in ids if i in files} - {name}
+        write_parquet_atomic(self.results_dir / name, table)
+        for job_id in ids:
+            files[job_id] = name
+        for old in earlier:
+            self._without(old, set(ids))
+
+    def _where(self) -> dict[str, str]:
+        """Which file holds each job's row (read once, then kept up to date by the writes)."""
+        if self._files is None:
+            self._files = {}
+            for path in sorted(self.results_dir.glob("*.parquet")) if self.results_dir.is_dir() else []:
+                if path.name.startswith((".", "_")):
+                    continue
+                if "+" not in path.name:  # one job's file: its name says which
+                    self._files[path.stem] = path.name
+                    continue
+                try:
+                    for job_id in pq.read_table(path, columns=["job_id"])["job_id"].to_pylist():
+                        self._files[job_id] = path.name
+                except (pa.ArrowException, OSError, KeyError):
+                    pass  # unreadable: read() quarantines it
+        return self._files
+
+    def _without(self, name: str, ids: set[str]) -> None:
+        """Rewrite result file ``name`` without the rows of ``ids`` (delete it if none is left)."""
+        path = self.results_dir / name
+        try:
+            table = pq.read_table(path)
+        except (pa.ArrowException, OSError):
+            return  # unreadable: read() quarantines it; its rows are superseded anyway
+        keep = [i for i, job_id in enumerate(table["job_id"].to_pylist()) if job_id not in ids]
+        if keep:
+            write_parquet_atomic(path, table.take(keep))
+        else:
+            path.unlink(missing_ok=True)
 
     @property
     def quarantine_dir(self) -> Path:
@@ -188,16 +239,14 @@ class ResultStore:
         """All rows, one per job (an empty table with every column if nothing ran yet).
 
         A result file that cannot be read as a row (truncated, corrupt, not Parquet) is moved
-        to ``quarantine/`` with a note of why, never deleted: its job then counts as not done
-        and runs again. Columns a file lacks (an older fibrerun's) read as missing.
+        to ``quarantine/`` with a note of why, never deleted: its jobs then count as not done
+        and run again. Columns a file lacks (an older fibrerun's) read as missing.
         """
         if not self.results_dir.is_dir():
             return SCHEMA.empty_table().to_pandas()
         try:  # the usual case, in one read
-            return (
-                ds.dataset(self.results_dir, schema=SCHEMA, format="parquet", ignore_prefixes=[".", "_"])
-                .to_table()
-                .to_pandas()
+            return _latest(
+                ds.dataset(self.results_dir, schema=SCHEMA, format="parquet", ignore_prefixes=[".", "_"]).to_table()
             )
         except (pa.ArrowException, OSError):
             pass
@@ -220,7 +269,7 @@ class ResultStore:
                 )
             except (pa.ArrowException, OSError, KeyError) as exc:
                 self.quarantine(path, f"{type(exc).__name__}: {exc}")
-        return pa.concat_tables(tables).to_pandas()
+        return _latest(pa.concat_tables(tables))
 
     def quarantine(self, path: Path, why: str) -> Path:
         """Move an unreadable result file aside (``quarantine/<name>.<UTC time>``) with its reason."""
@@ -230,7 +279,9 @@ class ResultStore:
         os.replace(path, target)
         write_text_atomic(target.with_name(target.name + ".why"), f"{path}\n{why}\n")
         warnings.warn(
-            f"{path}: unreadable ({why}); moved to {target}, its job will run again", QuarantineWarning, stacklevel=2
+            f"{path}: unreadable ({why}); moved to {target}; the jobs it held will run again",
+            QuarantineWarning,
+            stacklevel=2,
         )
         return target
 
@@ -251,6 +302,15 @@ class ResultStore:
     def lock(self) -> StoreLock:
         """Hold the folder for one campaign run (``with store.lock(): ...``)."""
         return StoreLock(self.root / ".lock")
+
+
+def _latest(table: pa.Table) -> pd.DataFrame:
+    """The rows as a DataFrame, each job's latest only (by ``finished_at``)."""
+    df = table.to_pandas()
+    if df["job_id"].is_unique:
+        return df
+    latest = df.sort_values("finished_at", kind="stable").drop_duplicates("job_id", keep="last")
+    return latest.sort_index().reset_index(drop=True)
 
 
 class QuarantineWarning(UserWarning):

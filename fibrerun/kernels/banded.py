@@ -10,6 +10,7 @@ indexing needs no negative-index handling and a row update is a plain, vectorisa
 
 from __future__ import annotations
 
+import numpy as np
 from numba import uint64
 
 from fibrerun._jit import inlined_kernel, kernel
@@ -61,3 +62,96 @@ def solve_banded(ab, rhs, kl, ku):
             s -= ab[k, uint64(j + kl - k)] * rhs[j]
         rhs[k] = s / ab[k, kl]
     return True
+
+
+@kernel
+def solve_banded_lanes(ab, rhs, kl, ku, solved):
+    """``solve_banded`` of B systems at once, lane-minor: ``ab`` (n, 2 kl + ku + 1, B), ``rhs``
+    (n, B), each lane's arithmetic that of ``solve_banded`` on its own, so a lane's solution
+    equals a lone solve's bit for bit. ``solved[l]`` is set False where lane l is singular (its
+    numbers are then not finite, and the other lanes are unaffected).
+
+    Where ``solve_banded`` skips a row whose factor is zero, a lane whose neighbours have work
+    in that row subtracts 0 x entry, which leaves each entry as it was: a band assembled from
+    +0 by additions holds no -0 (only -0 - +0 would keep its sign) and, unless singular, no
+    inf. Rows where no lane has a factor are skipped, as lone."""
+    n, _, lanes = ab.shape
+    if rhs.shape[0] != n or rhs.shape[1] != lanes or solved.size != lanes:
+        raise ValueError("ab, rhs and solved must hold the same lanes")
+    reach = kl + ku
+    pivot = np.empty(lanes, dtype=np.int64)
+    big = np.empty(lanes)
+    inv = np.empty(lanes)
+    factor = np.empty(lanes)
+    solved[:] = True
+    for k in range(n):
+        last = min(n - 1, k + kl)
+        top = min(n - 1, k + reach)
+        for lane in range(lanes):
+            pivot[lane] = k
+            big[lane] = abs(ab[k, kl, lane])
+        for r in range(k + 1, last + 1):
+            col = uint64(k + kl - r)
+            for lane in range(lanes):
+                v = abs(ab[r, col, lane])
+                better = v > big[lane]
+                big[lane] = v if better else big[lane]
+                pivot[lane] = r if better else pivot[lane]
+        common = pivot[0]
+        for lane in range(lanes):
+            if big[lane] == 0.0:
+                solved[lane] = False
+            if pivot[lane] != common:
+                common = -1
+        if common > k:  # every lane swaps the same two rows: whole entries at a time
+            for j in range(k, top + 1):
+                upper = ab[k, uint64(j + kl - k)]
+                lower = ab[common, uint64(j + kl - common)]
+                for lane in range(lanes):
+                    a = upper[lane]
+                    upper[lane] = lower[lane]
+                    lower[lane] = a
+            for lane in range(lanes):
+                t = rhs[k, lane]
+                rhs[k, lane] = rhs[common, lane]
+                rhs[common, lane] = t
+        elif common < 0:
+            for lane in range(lanes):
+                p = pivot[lane]
+                if p != k:
+                    for j in range(k, top + 1):
+                        a = ab[k, uint64(j + kl - k), lane]
+                        ab[k, uint64(j + kl - k), lane] = ab[p, uint64(j + kl - p), lane]
+                        ab[p, uint64(j + kl - p), lane] = a
+                    t = rhs[k, lane]
+                    rhs[k, lane] = rhs[p, lane]
+                    rhs[p, lane] = t
+        for lane in range(lanes):
+            inv[lane] = 1.0 / ab[k, kl, lane]
+        for r in range(k + 1, last + 1):
+            col = uint64(k + kl - r)
+            live = False
+            for lane in range(lanes):
+                factor[lane] = ab[r, col, lane] * inv[lane]
+                if factor[lane] != 0.0:
+                    ab[r, col, lane] = 0.0
+                    live = True
+            if not live:  # the band's structural zeros: no lane has anything to eliminate
+                continue
+            for j in range(k + 1, top + 1):
+                target = ab[r, uint64(j + kl - r)]  # the lanes of one entry, contiguous
+                source = ab[k, uint64(j + kl - k)]
+                for lane in range(lanes):  # a zero factor leaves the entry as it was (see above)
+                    target[lane] -= factor[lane] * source[lane]
+            for lane in range(lanes):
+                if factor[lane] != 0.0:
+                    rhs[r, lane] -= factor[lane] * rhs[k, lane]
+    for k in range(n - 1, -1, -1):
+        for lane in range(lanes):
+            factor[lane] = rhs[k, lane]
+        for j in range(k + 1, min(n - 1, k + reach) + 1):
+            col = uint64(j + kl - k)
+            for lane in range(lanes):
+                factor[lane] -= ab[k, col, lane] * rhs[j, lane]
+        for lane in range(lanes):
+            rhs[k, lane] = factor[lane] / ab[k, kl, lane]

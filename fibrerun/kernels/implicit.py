@@ -34,8 +34,8 @@ import math
 
 import numpy as np
 
-from fibrerun._jit import kernel
-from fibrerun.kernels.banded import band_add, solve_banded
+from fibrerun._jit import inlined_kernel, kernel
+from fibrerun.kernels.banded import band_add, solve_banded, solve_banded_lanes
 from fibrerun.kernels.bonds import (
     bending_torque,
     contact_row,
@@ -73,6 +73,16 @@ from fibrerun.kernels.stepping import DIVERGED, RUNNING, after_step, after_step_
 SINGULAR = 3.0  # failure quantity: the linear system could not be solved
 
 
+@inlined_kernel
+def record_singular(failure, t, step):
+    """A divergence's record (``failure``) for a step whose system could not be solved."""
+    failure[0] = t
+    failure[1] = step
+    failure[2] = 0.0
+    failure[3] = 0.0
+    failure[4] = SINGULAR
+
+
 def stride(inextensible: bool) -> int:
     """Unknowns per element: u, v, w, the tangential force, and the axial one if constrained."""
     return 5 if inextensible else 4
@@ -85,6 +95,171 @@ def system_size(elements: int, inextensible: bool, interaction: bool = False) ->
     kl = s + 2
     nu = s * elements - (s - 3)
     return nu * (3 * kl + 2) + (interaction_size(nu, elements) if interaction else 0)
+
+
+@functools.cache
+def make_plane_step(bdf2: bool, effects, linear_flow: bool, oscillating: bool, elongated: bool):
+    """The planar step of ``make_implicit_advance`` in the two parts that one fibre, or each
+    lane of a batch (``make_implicit_lanes_advance``), does around its linear solve:
+    ``assemble(state, history, ks, kb, work, c, h, second_order, t_new, ab, rhs)`` writes the
+    step's banded system (Eqs. 2.27-2.29 linearised, the no-slip rows, the module's) into a
+    zeroed band ``ab`` and ``rhs`` (a fibre's own, or views of one lane of a batch's) and
+    returns hh; ``take(state, history, work, rhs, hh)`` moves the fibre to the solution. One
+    source for both, so a lane's numbers are a lone fibre's, bit for bit."""
+    drag, inertia, stretching = effects.drag, effects.inertia, effects.stretching
+    inextensible, bending, no_slip = effects.inextensible, effects.bending, effects.no_slip
+    interaction = effects.hydrodynamic_interaction
+    S = stride(inextensible)
+    KL = S + 2
+
+    @inlined_kernel
+    def assemble(state, history, ks, kb, work, c, h, second_order, t_new, ab, rhs):
+        """Write the step of size h ending at t_new into the zeroed band ``ab`` and ``rhs``;
+        returns the position coupling hh (r = r* + hh V)."""
+        x, y, theta, u, v, w = state[0], state[1], state[2], state[3], state[4], state[5]
+        n = x.size
+        nx, ny, length = work[LI_NX], work[LI_NY], work[LI_LENGTH]
+        xs, ys, ths = work[LI_XS], work[LI_YS], work[LI_THS]
+        px, py = work[LI_PX], work[LI_PY]
+        cx, cy, clen = work[LI_CX], work[LI_CY], work[LI_CLEN]
+        dt_ = c.drag_t if drag and not interaction else 0.0
+        dr_ = c.drag_r if drag and not interaction else 0.0
+        rest = 2.0 * c.aspect  # the bonds' rest length
+        g = flow_now(c, t_new, oscillating)
+        hh = 2.0 * h / 3.0 if second_order else h
+        gamma = 1.5 if second_order else 1.0
+        mt = gamma * c.c_tr / h if inertia else 0.0
+        mr = gamma * c.c_rot / h if inertia else 0.0
+        for i in range(n):
+            if second_order:
+                xs[i] = (4.0 * x[i] - history[0, i]) / 3.0
+                ys[i] = (4.0 * y[i] - history[1, i]) / 3.0
+                ths[i] = (4.0 * theta[i] - history[2, i]) / 3.0
+            else:
+                xs[i], ys[i], ths[i] = x[i], y[i], theta[i]
+        bond_frames(xs[:n], ys[:n], nx, ny, length)
+        if second_order:  # the predicted end of the step, for the no-slip frames
+            for i in range(n):
+                px[i] = 2.0 * x[i] - history[0, i]
+                py[i] = 2.0 * y[i] - history[1, i]
+            bond_frames(px[:n], py[:n], cx, cy, clen)
+        else:
+            bond_frames(x, y, cx, cy, clen)
+        ge = g if linear_flow else (0.0, 1.0, 0.0, 0.0, -0.5)
+        for i in range(n):
+            b = S * i
+            ax = ay = z00 = z01 = z11 = 0.0  # a longer element's axis and friction
+            if elongated:
+                th = 2.0 * theta[i] - history[2, i] if second_order else theta[i]
+                ax, ay = -math.sin(th), math.cos(th)
+                z00, z01, z11, a00, a01, a10, a11 = cylinder_drag_rows(
+                    ax, ay, c.drag_parallel, c.drag_perpendicular, ge[0], ge[1], ge[2], ge[3], hh
+                )
+                band_add(ab, KL, b, b, mt + a00)
+                band_add(ab, KL, b, b + 1, a01)
+                band_add(ab, KL, b + 1, b, a10)
+                band_add(ab, KL, b + 1, b + 1, mt + a11)
+            elif linear_flow:
+                band_add(ab, KL, b, b, mt + dt_ - dt_ * hh * g[0])
+                band_add(ab, KL, b, b + 1, -dt_ * hh * g[1])
+                band_add(ab, KL, b + 1, b, -dt_ * hh * g[2])
+                band_add(ab, KL, b + 1, b + 1, mt + dt_ - dt_ * hh * g[3])
+            else:
+                band_add(ab, KL, b, b, mt + dt_)
+                band_add(ab, KL, b, b + 1, -dt_ * hh)
+                band_add(ab, KL, b + 1, b + 1, mt + dt_)
+            band_add(ab, KL, b + 2, b + 2, mr + dr_)
+            if inertia:
+                if second_order:
+                    rhs[b] = c.c_tr / (2.0 * h) * (4.0 * u[i] - history[3, i])
+                    rhs[b + 1] = c.c_tr / (2.0 * h) * (4.0 * v[i] - history[4, i])
+                    rhs[b + 2] = c.c_rot / (2.0 * h) * (4.0 * w[i] - history[5, i])
+                else:
+                    rhs[b] = c.c_tr / h * u[i]
+                    rhs[b + 1] = c.c_tr / h * v[i]
+                    rhs[b + 2] = c.c_rot / h * w[i]
+            else:
+                rhs[b] = 0.0
+                rhs[b + 1] = 0.0
+                rhs[b + 2] = 0.0
+            if elongated:
+                ux, uy = ge[0] * xs[i] + ge[1] * ys[i], ge[2] * xs[i] + ge[3] * ys[i]
+                rhs[b] += z00 * ux + z01 * uy
+                rhs[b + 1] += z01 * ux + z11 * uy
+                rhs[b + 2] += dr_ * (ge[4] + c.strain_coupling * strain_spin(ax, ay, ge[0], ge[1], ge[2], ge[3]))
+            elif linear_flow:
+                rhs[b] += dt_ * (g[0] * xs[i] + g[1] * ys[i])
+                rhs[b + 1] += dt_ * (g[2] * xs[i] + g[3] * ys[i])
+                rhs[b + 2] += dr_ * g[4]
+            else:
+                rhs[b] += dt_ * ys[i]
+                rhs[b + 2] -= 0.5 * dr_
+        for k in range(1, n):
+            a = S * (k - 1)
+            bb = S * k
+            ex, ey = nx[k], ny[k]
+            if stretching:
+                ell = length[k]
+                fs = spring_force(ks[k], ell, rest)  # on element k along n; minus that on k-1
+                rhs[bb] += fs * ex
+                rhs[bb + 1] += fs * ey
+                rhs[a] -= fs * ex
+                rhs[a + 1] -= fs * ey
+                s_nn, s_tt = spring_stiffness(ks[k], ell, rest)
+                sxx = hh * (s_tt + (s_nn - s_tt) * ex * ex)
+                sxy = hh * (s_nn - s_tt) * ex * ey
+                syy = hh * (s_tt + (s_nn - s_tt) * ey * ey)
+                for r0, sign in ((a, 1.0), (bb, -1.0)):
+                    band_add(ab, KL, r0, a, sign * sxx)
+                    band_add(ab, KL, r0, a + 1, sign * sxy)
+                    band_add(ab, KL, r0 + 1, a, sign * sxy)
+                    band_add(ab, KL, r0 + 1, a + 1, sign * syy)
+                    band_add(ab, KL, r0, bb, -sign * sxx)
+                    band_add(ab, KL, r0, bb + 1, -sign * sxy)
+                    band_add(ab, KL, r0 + 1, bb, -sign * sxy)
+                    band_add(ab, KL, r0 + 1, bb + 1, -sign * syy)
+            if bending:
+                tq = bending_torque(kb[k], ths[k - 1], ths[k])
+                rhs[a + 2] += tq
+                rhs[bb + 2] -= tq
+                g = hh * kb[k]
+                band_add(ab, KL, a + 2, a + 2, g)
+                band_add(ab, KL, a + 2, bb + 2, -g)
+                band_add(ab, KL, bb + 2, a + 2, -g)
+                band_add(ab, KL, bb + 2, bb + 2, g)
+            f = a + 3
+            if no_slip:
+                g0, g1, g2, g3, g4, g5 = contact_row(cx[k], cy[k], c.aspect)
+                for col, val in ((a, g0), (a + 1, g1), (a + 2, g2), (bb, g3), (bb + 1, g4), (bb + 2, g5)):
+                    band_add(ab, KL, col, f, val)
+                    band_add(ab, KL, f, col, val)
+                rhs[f] = 0.0
+            else:
+                band_add(ab, KL, f, f, 1.0)
+                rhs[f] = 0.0
+            if inextensible:
+                g_ = a + 4
+                for col, val in ((a, -ex), (a + 1, -ey), (bb, ex), (bb + 1, ey)):
+                    band_add(ab, KL, col, g_, val)
+                    band_add(ab, KL, g_, col, val)
+                rhs[g_] = (rest - length[k]) / hh
+        return hh
+
+    @inlined_kernel
+    def take(state, history, work, rhs, hh):
+        """Move the fibre to the solved velocities: r = r* + hh V (and keep r_n for li-bdf2)."""
+        x, y, theta, u, v, w = state[0], state[1], state[2], state[3], state[4], state[5]
+        xs, ys, ths = work[LI_XS], work[LI_YS], work[LI_THS]
+        if bdf2:
+            history[:, :] = state
+        for i in range(x.size):
+            b = S * i
+            u[i], v[i], w[i] = rhs[b], rhs[b + 1], rhs[b + 2]
+            x[i] = xs[i] + hh * u[i]
+            y[i] = ys[i] + hh * v[i]
+            theta[i] = ths[i] + hh * w[i]
+
+    return assemble, take
 
 
 @functools.cache
@@ -122,10 +297,9 @@ def make_implicit_advance(
     (``c.strain_coupling``), and bonds, contacts and the guard read lengths in alpha.
     """
     step_3d = make_implicit_step_3d(bdf2, effects, oscillating)
-    drag, inertia, stretching = effects.drag, effects.inertia, effects.stretching
-    inextensible, bending, no_slip = effects.inextensible, effects.bending, effects.no_slip
+    assemble, take = make_plane_step(bdf2, effects, linear_flow, oscillating, elongated)
     interaction = effects.hydrodynamic_interaction
-    S = stride(inextensible)
+    S = stride(effects.inextensible)
     KL = S + 2
     WIDTH = 3 * KL + 1
     UNKNOWNS = np.array([0, 1, 2], dtype=np.int64)  # u, v, w
@@ -156,14 +330,9 @@ def make_implicit_advance(
         nu = S * n - (S - 3)
         ab = system[: nu * WIDTH].reshape((nu, WIDTH))
         rhs = system[nu * WIDTH : nu * (WIDTH + 1)]
-        nx, ny, length = work[LI_NX], work[LI_NY], work[LI_LENGTH]
-        xs, ys, ths = work[LI_XS], work[LI_YS], work[LI_THS]
+        xs, ys = work[LI_XS], work[LI_YS]
         px, py = work[LI_PX], work[LI_PY]
-        cx, cy, clen = work[LI_CX], work[LI_CY], work[LI_CLEN]
-        dt_ = c.drag_t if drag and not interaction else 0.0
-        dr_ = c.drag_r if drag and not interaction else 0.0
         dense_work = system[nu * (WIDTH + 1) :]
-        rest = 2.0 * c.aspect  # the bonds' rest length
         zeros = np.zeros(n)
         gradient = np.zeros((3, 3))
         spin = np.zeros(3)
@@ -172,125 +341,8 @@ def make_implicit_advance(
             """One step of size h, ending at t_new, in place; False if the system is singular."""
             if space3d:
                 return step_3d(state, history, ks, kb, work, system, c, counters, h, second_order, t_new)
-            g = flow_now(c, t_new, oscillating)
-            hh = 2.0 * h / 3.0 if second_order else h
-            gamma = 1.5 if second_order else 1.0
-            mt = gamma * c.c_tr / h if inertia else 0.0
-            mr = gamma * c.c_rot / h if inertia else 0.0
-            for i in range(n):
-                if second_order:
-                    xs[i] = (4.0 * x[i] - history[0, i]) / 3.0
-                    ys[i] = (4.0 * y[i] - history[1, i]) / 3.0
-                    ths[i] = (4.0 * theta[i] - history[2, i]) / 3.0
-                else:
-                    xs[i], ys[i], ths[i] = x[i], y[i], theta[i]
-            bond_frames(xs[:n], ys[:n], nx, ny, length)
-            if second_order:  # the predicted end of the step, for the no-slip frames
-                for i in range(n):
-                    px[i] = 2.0 * x[i] - history[0, i]
-                    py[i] = 2.0 * y[i] - history[1, i]
-                bond_frames(px[:n], py[:n], cx, cy, clen)
-            else:
-                bond_frames(x, y, cx, cy, clen)
             ab[:, :] = 0.0
-            ge = g if linear_flow else (0.0, 1.0, 0.0, 0.0, -0.5)
-            for i in range(n):
-                b = S * i
-                ax = ay = z00 = z01 = z11 = 0.0  # a longer element's axis and friction
-                if elongated:
-                    th = 2.0 * theta[i] - history[2, i] if second_order else theta[i]
-                    ax, ay = -math.sin(th), math.cos(th)
-                    z00, z01, z11, a00, a01, a10, a11 = cylinder_drag_rows(
-                        ax, ay, c.drag_parallel, c.drag_perpendicular, ge[0], ge[1], ge[2], ge[3], hh
-                    )
-                    band_add(ab, KL, b, b, mt + a00)
-                    band_add(ab, KL, b, b + 1, a01)
-                    band_add(ab, KL, b + 1, b, a10)
-                    band_add(ab, KL, b + 1, b + 1, mt + a11)
-                elif linear_flow:
-                    band_add(ab, KL, b, b, mt + dt_ - dt_ * hh * g[0])
-                    band_add(ab, KL, b, b + 1, -dt_ * hh * g[1])
-                    band_add(ab, KL, b + 1, b, -dt_ * hh * g[2])
-                    band_add(ab, KL, b + 1, b + 1, mt + dt_ - dt_ * hh * g[3])
-                else:
-                    band_add(ab, KL, b, b, mt + dt_)
-                    band_add(ab, KL, b, b + 1, -dt_ * hh)
-                    band_add(ab, KL, b + 1, b + 1, mt + dt_)
-                band_add(ab, KL, b + 2, b + 2, mr + dr_)
-                if inertia:
-                    if second_order:
-                        rhs[b] = c.c_tr / (2.0 * h) * (4.0 * u[i] - history[3, i])
-                        rhs[b + 1] = c.c_tr / (2.0 * h) * (4.0 * v[i] - history[4, i])
-                        rhs[b + 2] = c.c_rot / (2.0 * h) * (4.0 * w[i] - history[5, i])
-                    else:
-                        rhs[b] = c.c_tr / h * u[i]
-                        rhs[b + 1] = c.c_tr / h * v[i]
-                        rhs[b + 2] = c.c_rot / h * w[i]
-                else:
-                    rhs[b] = 0.0
-                    rhs[b + 1] = 0.0
-                    rhs[b + 2] = 0.0
-                if elongated:
-                    ux, uy = ge[0] * xs[i] + ge[1] * ys[i], ge[2] * xs[i] + ge[3] * ys[i]
-                    rhs[b] += z00 * ux + z01 * uy
-                    rhs[b + 1] += z01 * ux + z11 * uy
-                    rhs[b + 2] += dr_ * (ge[4] + c.strain_coupling * strain_spin(ax, ay, ge[0], ge[1], ge[2], ge[3]))
-                elif linear_flow:
-                    rhs[b] += dt_ * (g[0] * xs[i] + g[1] * ys[i])
-                    rhs[b + 1] += dt_ * (g[2] * xs[i] + g[3] * ys[i])
-                    rhs[b + 2] += dr_ * g[4]
-                else:
-                    rhs[b] += dt_ * ys[i]
-                    rhs[b + 2] -= 0.5 * dr_
-            for k in range(1, n):
-                a = S * (k - 1)
-                bb = S * k
-                ex, ey = nx[k], ny[k]
-                if stretching:
-                    ell = length[k]
-                    fs = spring_force(ks[k], ell, rest)  # on element k along n; minus that on k-1
-                    rhs[bb] += fs * ex
-                    rhs[bb + 1] += fs * ey
-                    rhs[a] -= fs * ex
-                    rhs[a + 1] -= fs * ey
-                    s_nn, s_tt = spring_stiffness(ks[k], ell, rest)
-                    sxx = hh * (s_tt + (s_nn - s_tt) * ex * ex)
-                    sxy = hh * (s_nn - s_tt) * ex * ey
-                    syy = hh * (s_tt + (s_nn - s_tt) * ey * ey)
-                    for r0, sign in ((a, 1.0), (bb, -1.0)):
-                        band_add(ab, KL, r0, a, sign * sxx)
-                        band_add(ab, KL, r0, a + 1, sign * sxy)
-                        band_add(ab, KL, r0 + 1, a, sign * sxy)
-                        band_add(ab, KL, r0 + 1, a + 1, sign * syy)
-                        band_add(ab, KL, r0, bb, -sign * sxx)
-                        band_add(ab, KL, r0, bb + 1, -sign * sxy)
-                        band_add(ab, KL, r0 + 1, bb, -sign * sxy)
-                        band_add(ab, KL, r0 + 1, bb + 1, -sign * syy)
-                if bending:
-                    tq = bending_torque(kb[k], ths[k - 1], ths[k])
-                    rhs[a + 2] += tq
-                    rhs[bb + 2] -= tq
-                    g = hh * kb[k]
-                    band_add(ab, KL, a + 2, a + 2, g)
-                    band_add(ab, KL, a + 2, bb + 2, -g)
-                    band_add(ab, KL, bb + 2, a + 2, -g)
-                    band_add(ab, KL, bb + 2, bb + 2, g)
-                f = a + 3
-                if no_slip:
-                    g0, g1, g2, g3, g4, g5 = contact_row(cx[k], cy[k], c.aspect)
-                    for col, val in ((a, g0), (a + 1, g1), (a + 2, g2), (bb, g3), (bb + 1, g4), (bb + 2, g5)):
-                        band_add(ab, KL, col, f, val)
-                        band_add(ab, KL, f, col, val)
-                    rhs[f] = 0.0
-                else:
-                    band_add(ab, KL, f, f, 1.0)
-                    rhs[f] = 0.0
-                if inextensible:
-                    g_ = a + 4
-                    for col, val in ((a, -ex), (a + 1, -ey), (bb, ex), (bb + 1, ey)):
-                        band_add(ab, KL, col, g_, val)
-                        band_add(ab, KL, g_, col, val)
-                    rhs[g_] = (rest - length[k]) / hh
+            hh = assemble(state, history, ks, kb, work, c, h, second_order, t_new, ab, rhs)
             if interaction:
                 gr = flow_now(c, t_new, oscillating) if linear_flow else (0.0, 1.0, 0.0, 0.0, -0.5)
                 gradient[0, 0], gradient[0, 1], gradient[1, 0], gradient[1, 1], spin[2] = gr
@@ -302,14 +354,7 @@ def make_implicit_advance(
                     return False
             elif not solve_banded(ab, rhs, KL, KL):
                 return False
-            if bdf2:
-                history[:, :] = state
-            for i in range(n):
-                b = S * i
-                u[i], v[i], w[i] = rhs[b], rhs[b + 1], rhs[b + 2]
-                x[i] = xs[i] + hh * u[i]
-                y[i] = ys[i] + hh * v[i]
-                theta[i] = ths[i] + hh * w[i]
+            take(state, history, work, rhs, hh)
             counters[HISTORY_STEPS] += 1
             return True
 
@@ -322,11 +367,7 @@ def make_implicit_advance(
             )
 
         def fail_singular(t):
-            failure[0] = t
-            failure[1] = counters[STEPS] + 1
-            failure[2] = 0.0
-            failure[3] = 0.0
-            failure[4] = SINGULAR
+            record_singular(failure, t, counters[STEPS] + 1)
             return DIVERGED
 
         if not adaptive:
@@ -392,3 +433,98 @@ def make_implicit_advance(
         return RUNNING
 
     return advance
+
+
+@functools.cache
+def make_implicit_lanes_advance(bdf2: bool, effects, linear_flow: bool, oscillating: bool, elongated: bool):
+    """Compile the fixed-step planar advance of ``make_implicit_advance`` for a batch of B
+    fibres of one N and one time step (stiffness, inertia and stops may differ), as the
+    thesis scheme batches its fibres: each step assembles every running fibre's system
+    (``make_plane_step``) into lane l of one lane-minor band, solves all B at once
+    (``solve_banded_lanes``, a vector across the fibres) and moves each fibre on. A fibre's
+    numbers are those of its lone run, bit for bit.
+
+    It takes ``(state, history, ks, kb, alpha, npi, work, system, c, orient, counters,
+    crossing_t, crossing_defl, extremes, failure, status, n_steps)``: the lone kernel's
+    per-fibre arrays stacked on a first axis B, ``c`` a tuple of the B fibres' ``StepConstants``,
+    ``system`` the band (nu, 3 KL + 1, B) then the right-hand sides (nu, B) flat, and
+    ``status`` (B,) the fibres' codes. It steps the fibres
+    whose status is RUNNING, at most ``n_steps`` times, and returns once one of them ends.
+    """
+    assemble, take = make_plane_step(bdf2, effects, linear_flow, oscillating, elongated)
+    S = stride(effects.inextensible)
+    KL = S + 2
+    WIDTH = 3 * KL + 1
+
+    @kernel
+    def advance(
+        state,
+        history,
+        ks,
+        kb,
+        alpha,
+        npi,
+        work,
+        system,
+        consts,
+        orient,
+        counters,
+        crossing_t,
+        crossing_defl,
+        extremes,
+        failure,
+        status,
+        n_steps,
+    ):
+        lanes, _, n = state.shape
+        nu = S * n - (S - 3)
+        ab = system[: nu * WIDTH * lanes].reshape((nu, WIDTH, lanes))
+        rhs = system[nu * WIDTH * lanes : nu * (WIDTH + 1) * lanes].reshape((nu, lanes))
+        hh = np.zeros(lanes)
+        solved = np.ones(lanes, dtype=np.bool_)
+        for _ in range(n_steps):
+            ab[:, :, :] = 0.0
+            for lane in range(lanes):
+                if status[lane] == RUNNING:
+                    c = consts[lane]
+                    step = counters[lane, STEPS] + 1
+                    second_order = bdf2 and counters[lane, HISTORY_STEPS] > 0
+                    hh[lane] = assemble(
+                        state[lane], history[lane], ks[lane], kb[lane], work[lane], c, c.dt, second_order,
+                        step * c.dt, ab[:, :, lane], rhs[:, lane],
+                    )  # fmt: skip
+                else:  # an ended fibre's lane solves the identity: finite, and ignored
+                    for i in range(nu):
+                        ab[i, KL, lane] = 1.0
+                        rhs[i, lane] = 0.0
+            solve_banded_lanes(ab, rhs, KL, KL, solved)
+            ended = False
+            for lane in range(lanes):
+                if status[lane] != RUNNING:
+                    continue
+                c = consts[lane]
+                t = (counters[lane, STEPS] + 1) * c.dt
+                if not solved[lane]:
+                    record_singular(failure[lane], t, counters[lane, STEPS] + 1)
+                    status[lane] = DIVERGED
+                    ended = True
+                    continue
+                fibre = state[lane]
+                take(fibre, history[lane], work[lane], rhs[:, lane], hh[lane])
+                counters[lane, HISTORY_STEPS] += 1
+                code = after_step(
+                    fibre[0], fibre[1], fibre[2], fibre[3], fibre[4], fibre[5], t, c.dt, c, orient[lane],
+                    counters[lane], crossing_t[lane], crossing_defl[lane], extremes[lane], failure[lane],
+                )  # fmt: skip
+                if code != RUNNING:
+                    status[lane] = code
+                    ended = True
+            if ended:
+                return
+
+    return advance
+
+
+def lanes_system_size(elements: int, inextensible: bool, lanes: int) -> int:
+    """Length of ``make_implicit_lanes_advance``'s flat system: B bands and right-hand sides."""
+    return system_size(elements, inextensible) * lanes

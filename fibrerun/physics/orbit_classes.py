@@ -141,3 +141,19 @@ def orbit_class(
     if profile_pct < COMPACT_PROFILE_PCT:
         return "III compact loop"
     return "III loop turn"
+
+
+def class_decided(turned_deg: float, deflection: float) -> bool:
+    """Whether a run from a straight start has decided its orbit class: it has turned half a
+    turn (through one whole compressional quadrant's worth of orientations) and is straight
+    again (chord deflection below ``STRAIGHT``, fibre lengths).
+
+    Why that decides it: the chain model and U = G y are unchanged by the half turn r -> -r,
+    so a fibre straight again at orientation phi repeats, turned by 180 degrees, what it did
+    from orientation phi - 180, where it was straight too (the start, or its first extensional
+    quadrant); what follows repeats the evidence already gathered, to within ``STRAIGHT`` and
+    the difference between starting from rest and from the steady tumble (a class boundary may
+    fall between the two: 2 of 200 runs of the README's sweep). A fibre that never straightens
+    (IV complex) is never decided early.
+    """
+    return turned_deg >= 180.0 and deflection < STRAIGHT

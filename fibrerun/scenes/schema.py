@@ -30,6 +30,7 @@ from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, PrivateAttr,
 from fibrerun.io import read_centres
 from fibrerun.physics.effects import BY_NAME, DEFAULT_EFFECTS, IMPLICIT, NAMES, PLANAR_ONLY, SCHEMES, scheme_conflict
 from fibrerun.physics.flows import OUT_OF_PLANE, PRESETS, trace
+from fibrerun.physics.orbit_classes import STRAIGHT
 from fibrerun.physics.pulp import FibreDimensions, PulpError, pulp_fibre_dimensions
 
 Positive = Annotated[float, Field(gt=0.0, allow_inf_nan=False)]
@@ -344,6 +345,20 @@ class Start(_Strict):
             raise At("curvature", "a curvature bends the fibre only with shape: arc")
         return self
 
+    def chord_deflection(self, elements: int, aspect: float = 1.0) -> float:
+        """The start's largest distance of an element centre from its end-to-end chord, in
+        fibre lengths (an arc's sagitta, a bound for an even N)."""
+        centres = self.centres
+        if centres is not None:
+            chord = centres[-1] - centres[0]
+            off = np.linalg.norm(np.cross(centres - centres[0], chord), axis=1) / np.linalg.norm(chord)
+            return float(off.max() / (2.0 * elements))
+        if self.shape == "arc" and self.curvature != 0.0:
+            k = abs(self.curvature)
+            half_angle = (elements - 1) * math.asin(k * aspect)  # neighbours 2 aspect apart on radius 1/k
+            return (1.0 - math.cos(half_angle)) / k / (2.0 * elements * aspect)
+        return 0.0
+
     @property
     def axis(self) -> tuple[float, float, float]:
         """The end-to-end axis, a unit vector."""
@@ -417,10 +432,16 @@ class Stop(_Strict):
     """Stop once phi has passed ``angle_deg`` or at ``t_end`` (t* = tG), whichever first.
 
     With only an angle, ``t_end`` defaults to a safety cap of 50 N (angle/360) + 50.
+
+    ``classified: true`` stops earlier, once the run's orbit class is decided
+    (``fibrerun.physics.orbit_classes.class_decided``: half a turn done and the fibre straight
+    again); TG and the crossings past that point are then not measured. It needs a start the
+    classes count as straight (``STRAIGHT``) and an unkinked fibre.
     """
 
     angle_deg: Positive | None = None
     t_end: Positive | None = None
+    classified: bool = False
 
     @model_validator(mode="after")
     def _something(self) -> Stop:
@@ -582,6 +603,15 @@ class Scene(_Strict):
                 )
             if self.motion == "rigid":
                 raise At("start.centreline", "the rigid model is straight; a centreline start needs motion: chain")
+        if self.stop.classified:
+            bend = self.start.chord_deflection(self.fibre.elements, self.fibre.element_aspect)
+            if bend >= STRAIGHT or self.fibre.kinks:
+                raise At(
+                    "stop.classified",
+                    "the class is decided by the fibre's return to its straight start: it needs a start that counts "
+                    f"as straight (chord deflection below {STRAIGHT} fibre lengths; this one {bend:.3g}) and a "
+                    "fibre without kinks",
+                )
         if self.motion == "rigid" and "drag" not in self.effects:
             raise At("motion", "a rigid fibre without drag never moves")
         for i, kink in enumerate(self.fibre.kinks):

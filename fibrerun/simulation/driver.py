@@ -18,12 +18,13 @@ import numpy as np
 from fibrerun.kernels.layout import LANE_BLOCK
 from fibrerun.kernels.orientation import unwrapped_orientation
 from fibrerun.kernels.stepping import RUNNING, STOPPED
+from fibrerun.physics.orbit_classes import class_decided
 from fibrerun.physics.stability import StabilityWarning
 from fibrerun.scenes.resolve import ResolvedScene
-from fibrerun.simulation.batching import BLOCK_MIN, MAX_LANES, batched_block, lane_blocks
+from fibrerun.simulation.batching import MAX_LANES, batched_block, lane_blocks
 from fibrerun.simulation.results import RunResult, Trajectory
 from fibrerun.simulation.schemes import Scheme, scheme_of
-from fibrerun.simulation.summary import instability, summarise
+from fibrerun.simulation.summary import CLASSIFIED, deflection_now, instability, summarise
 
 CHUNK_T = 1.0
 """t* advanced per kernel call when no frames are recorded (keeps Ctrl-C and progress responsive)."""
@@ -49,6 +50,11 @@ def kernel_key(resolved: ResolvedScene, batched: bool = False) -> tuple:
 def batch_key(resolved: ResolvedScene) -> tuple | None:
     """Scenes with equal keys can share one kernel call; None if the scene runs alone."""
     return scheme_of(resolved).batch_key(resolved)
+
+
+def block_min(resolved: ResolvedScene) -> int:
+    """Fewest fibres of the scene's batch key worth a block (its scheme's ``block_min``)."""
+    return scheme_of(resolved).block_min
 
 
 class Stepper:
@@ -81,17 +87,18 @@ def _warn_unstable(resolved: ResolvedScene) -> None:
         )
 
 
-def run_scene(resolved: ResolvedScene, progress: Progress | None = None) -> RunResult:
+def run_scene(resolved: ResolvedScene, progress: Progress | None = None, *, warn: bool = True) -> RunResult:
     """Simulate a resolved scene to its stop; a divergence is a result, not an exception.
 
     An explicit time step above the scheme's stability bound is warned about
-    (``StabilityWarning``) before the run. ``progress`` is called after each chunk.
+    (``StabilityWarning``) before the run, unless ``warn`` is False (a campaign's job, whose
+    row records the divergence). ``progress`` is called after each chunk.
     """
-    return _run_together([resolved], progress)[0]
+    return _run_together([resolved], progress, warn)[0]
 
 
-def run_scenes(resolveds: list[ResolvedScene], max_lanes: int = MAX_LANES) -> list[RunResult]:
-    """Simulate several scenes, batching those the thesis scheme can advance together.
+def run_scenes(resolveds: list[ResolvedScene], max_lanes: int = MAX_LANES, *, warn: bool = True) -> list[RunResult]:
+    """Simulate several scenes, batching those a scheme can advance together.
 
     Scenes with the same ``batch_key`` go through the block kernel, ``lane_blocks`` at a time
     (``max_lanes`` 1: each alone); the others run one by one. Each result equals
@@ -103,7 +110,7 @@ def run_scenes(resolveds: list[ResolvedScene], max_lanes: int = MAX_LANES) -> li
     for i, r in enumerate(resolveds):
         key = batch_key(r)
         if key is None:
-            results[i] = run_scene(r)
+            results[i] = run_scene(r, warn=warn)
         else:
             groups.setdefault(key, []).append(i)
     for members in groups.values():
@@ -111,18 +118,21 @@ def run_scenes(resolveds: list[ResolvedScene], max_lanes: int = MAX_LANES) -> li
         for size in lane_blocks(len(members), max_lanes):
             block = members[start : start + size]
             start += size
-            runs = [block] if batched_block(size, max_lanes) else [[i] for i in block]
+            fewest = block_min(resolveds[block[0]])
+            runs = [block] if batched_block(size, max_lanes, fewest) else [[i] for i in block]
             for run in runs:
-                for i, result in zip(run, _run_together([resolveds[i] for i in run])):
+                for i, result in zip(run, _run_together([resolveds[i] for i in run], warn=warn)):
                     results[i] = result
     return results  # type: ignore[return-value]
 
 
-def _run_together(resolveds: list[ResolvedScene], progress: Progress | None = None) -> list[RunResult]:
+def _run_together(
+    resolveds: list[ResolvedScene], progress: Progress | None = None, warn: bool = True
+) -> list[RunResult]:
     """One fibre, or a block of fibres of one batch key. A fibre that ends stays in its
-    lane, stepped but ignored; once fewer than ``BLOCK_MIN`` run on (or than the block began
+    lane, stepped but ignored; once fewer than its scheme's ``block_min`` run on (or than the block began
     with), each goes on alone: the block would cost them 8 lanes a step."""
-    for r in resolveds:
+    for r in resolveds if warn else []:
         _warn_unstable(r)
     first = resolveds[0]
     scheme = scheme_of(first)
@@ -140,7 +150,10 @@ def _run_together(resolveds: list[ResolvedScene], progress: Progress | None = No
         progress,
     )
     remaining = run.advance(
-        scheme.kernel(first, batched), lanes, list(enumerate(range(len(resolveds)))), min(BLOCK_MIN, len(resolveds))
+        scheme.kernel(first, batched),
+        lanes,
+        list(enumerate(range(len(resolveds)))),
+        min(scheme.block_min, len(resolveds)),
     )
     if remaining:
         compile_alone = compile_kernel(first)
@@ -195,18 +208,30 @@ class _Run:
                     self.frames[i].append(lanes.positions(b))
                 if self.progress is not None:
                     self.progress(lanes.time(b), _phi(lanes, b))
-                if running and not reached:
+                decided = running and not reached and self._decided(lanes, b, i)
+                if running and not reached and not decided:
                     running_on.append((b, i))
                     continue
-                self.results[i] = self._result(lanes, b, i, len(self.resolveds))
-                if running:  # reached its t_end: ignored from now on
+                self.results[i] = self._result(lanes, b, i, len(self.resolveds), decided)
+                if running:  # reached its t_end or decided its class: ignored from now on
                     lanes.status[b] = STOPPED
             fibres = running_on
         return fibres
 
-    def _result(self, lanes, b: int, i: int, together: int) -> RunResult:
+    def _decided(self, lanes, b: int, i: int) -> bool:
+        """Whether fibre b, of a scene that stops once classified, has decided its orbit class
+        (``class_decided``), as seen at the end of a kernel call."""
+        resolved = self.resolveds[i]
+        if not resolved.scene.stop.classified:
+            return False
+        turned = abs(_phi(lanes, b) - resolved.scene.start.tilt)
+        return class_decided(turned, deflection_now(lanes.positions(b), resolved))
+
+    def _result(self, lanes, b: int, i: int, together: int, decided: bool = False) -> RunResult:
         resolved = self.resolveds[i]
         outcome = lanes.outcome(b, resolved)
+        if decided:
+            outcome = outcome._replace(code=CLASSIFIED)
         frames_t, frames = self.frames_t[i], self.frames[i]
         if resolved.scene.record and frames_t[-1] != outcome.t_final:
             frames_t.append(outcome.t_final)

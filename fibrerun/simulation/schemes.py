@@ -23,7 +23,11 @@ import numpy as np
 
 from fibrerun._jit import HOT_LOOP_VECTOR_WIDTH, hot_loop_vectorisation
 from fibrerun.kernels.guard import SHORTENING_MAX, STRAIN_MAX, STRAIN_MIN, extremes_size
-from fibrerun.kernels.implicit import make_implicit_advance, system_size
+from fibrerun.kernels.implicit import (
+    make_implicit_advance,
+    make_implicit_lanes_advance,
+    system_size,
+)
 from fibrerun.kernels.implicit3d import system_size_3d
 from fibrerun.kernels.layout import (
     BOND_ROW,
@@ -71,6 +75,7 @@ from fibrerun.kernels.thesis import make_thesis_advance
 from fibrerun.kernels.thesis3d import make_thesis3d_advance
 from fibrerun.physics.flows import FLOW_KINDS, LINEAR, OSCILLATING, SHEAR
 from fibrerun.scenes.resolve import ResolvedScene
+from fibrerun.simulation.batching import BLOCK_MIN
 from fibrerun.simulation.summary import KernelOutcome
 
 
@@ -140,6 +145,8 @@ class Scheme:
     """What every scheme provides to the driver (see the module)."""
 
     name = ""
+    block_min = BLOCK_MIN
+    """Fewest fibres worth a block of its batched kernel (``fibrerun.simulation.batching``)."""
 
     def batch_key(self, resolved: ResolvedScene) -> tuple | None:
         """Scenes with equal keys can share one kernel call; None if the scene runs alone."""
@@ -244,17 +251,7 @@ class ThesisLanes(NamedTuple):
         return self.fibre(self.state[[X, Y, THETA]], b)
 
     def outcome(self, b: int, resolved: ResolvedScene) -> KernelOutcome:
-        slots = crossing_slots(resolved)
-        return KernelOutcome(
-            int(self.status[b]),
-            self.fibre(self.state, b),
-            self.counters[b],
-            self.crossing_t[b, :slots],
-            self.crossing_defl[b, :slots],
-            self.extremes[b],
-            self.failure[b],
-            self.time(b),
-        )
+        return _lane_outcome(self, b, resolved, self.fibre(self.state, b))
 
     def alone(self, b: int) -> ThesisLanes:
         """Fibre b's arguments for the one-fibre kernel, a copy that goes on where it is."""
@@ -274,6 +271,21 @@ class ThesisLanes(NamedTuple):
             self.failure[one].copy(),
             self.status[one].copy(),
         )
+
+
+def _lane_outcome(lanes: ThesisLanes | ImplicitLanes, b: int, resolved: ResolvedScene, state) -> KernelOutcome:
+    """Fibre b's outcome from a batch's per-fibre rows, its ``state`` (6, N) as the batch keeps it."""
+    slots = crossing_slots(resolved)
+    return KernelOutcome(
+        int(lanes.status[b]),
+        state,
+        lanes.counters[b],
+        lanes.crossing_t[b, :slots],
+        lanes.crossing_defl[b, :slots],
+        lanes.extremes[b],
+        lanes.failure[b],
+        lanes.time(b),
+    )
 
 
 def _aligned_zeros(count: int) -> np.ndarray:
@@ -430,6 +442,65 @@ class FibreLanes(NamedTuple):
         )
 
 
+class ImplicitLanes(NamedTuple):
+    """The batched implicit kernel's arguments but ``n_steps`` (``make_implicit_lanes_advance``):
+    B fibres' ``FibreArrays`` stacked on a first axis, their constants as a tuple, one
+    lane-minor system, the statuses."""
+
+    state: np.ndarray
+    history: np.ndarray
+    ks: np.ndarray
+    kb: np.ndarray
+    alpha: np.ndarray
+    npi: np.ndarray
+    work: np.ndarray
+    system: np.ndarray
+    consts: tuple[StepConstants, ...]
+    orient: np.ndarray
+    counters: np.ndarray
+    crossing_t: np.ndarray
+    crossing_defl: np.ndarray
+    extremes: np.ndarray
+    failure: np.ndarray
+    status: np.ndarray
+
+    def steps(self, b: int) -> int:
+        return int(self.counters[b, STEPS])
+
+    def quarters(self, b: int) -> int:
+        return int(self.counters[b, QUARTERS])
+
+    def time(self, b: int) -> float:
+        return self.steps(b) * self.consts[b].dt
+
+    def positions(self, b: int) -> np.ndarray:
+        return self.state[b, list(PLANE_FRAME_ROWS)].copy()
+
+    def outcome(self, b: int, resolved: ResolvedScene) -> KernelOutcome:
+        return _lane_outcome(self, b, resolved, self.state[b])
+
+    def alone(self, b: int) -> FibreLanes:
+        """Fibre b's arguments for the one-fibre kernel, a copy that goes on where it is."""
+        one = FibreArrays(
+            self.state[b].copy(),
+            self.history[b].copy(),
+            self.ks[b].copy(),
+            self.kb[b].copy(),
+            self.alpha[b].copy(),
+            self.npi[b].copy(),
+            self.work[b].copy(),
+            np.zeros(self.system.size // self.status.size),
+            self.consts[b],
+            self.orient[b].copy(),
+            self.counters[b].copy(),
+            self.crossing_t[b].copy(),
+            self.crossing_defl[b].copy(),
+            self.extremes[b].copy(),
+            self.failure[b].copy(),
+        )
+        return FibreLanes(one, self.status[b : b + 1].copy(), False)
+
+
 class _OneFibreScheme(Scheme):
     """Schemes whose kernels take one fibre's ``FibreArrays``."""
 
@@ -457,10 +528,25 @@ class _OneFibreScheme(Scheme):
 
 
 class ImplicitScheme(_OneFibreScheme):
-    """li-euler and li-bdf2: one banded saddle-point solve a step, fixed or adaptive steps."""
+    """li-euler and li-bdf2: one banded saddle-point solve a step, fixed or adaptive steps;
+    planar fibres at fixed steps batch into blocks of ``LANE_BLOCK`` (one solve for all)."""
 
     name = "implicit"
     space3d = False
+    block_min = LANE_BLOCK - 1
+    """A block solves all its lanes whoever still runs: against lone runs, a block of 8 takes
+    0.85 of the time a fibre at N = 20 and 0.91 at N = 60, of 6 already 1.10 and 1.18
+    (``benchmarks/bench_regimes.py``)."""
+
+    def batch_key(self, resolved: ResolvedScene) -> tuple | None:
+        """What must agree within a batch: the kernel, N, dt and the frames; the fibre, fluid,
+        start and stop may differ. Adaptive steps (each fibre its own h), 3-D chains and
+        hydrodynamic interaction (a dense solve) run alone."""
+        plan = resolved.plan
+        if self.space3d or plan.adaptive or plan.effects.hydrodynamic_interaction:
+            return None
+        record = resolved.scene.record
+        return (self.kernel_key(resolved), resolved.elements, resolved.dt, record and record.every)
 
     def kernel_key(self, resolved: ResolvedScene, batched: bool = False) -> tuple:
         plan = resolved.plan
@@ -473,18 +559,61 @@ class ImplicitScheme(_OneFibreScheme):
             oscillating,
             plan.adaptive,
             plan.elongated,
+            batched,
         )
 
     def make(self, key: tuple):
-        return make_implicit_advance(*key[1:6], space3d=self.space3d, elongated=key[6])
+        _, bdf2, effects, linear, oscillating, adaptive, elongated, batched = key
+        if batched:
+            return make_implicit_lanes_advance(bdf2, effects, linear, oscillating, elongated)
+        return make_implicit_advance(bdf2, effects, linear, oscillating, adaptive, self.space3d, elongated)
 
     def describe(self, key: tuple) -> str:
-        _, bdf2, effects, linear, oscillating, adaptive, elongated = key
+        _, bdf2, effects, linear, oscillating, adaptive, elongated, batched = key
         return (
             f"{'li-bdf2' if bdf2 else 'li-euler'}{' in 3-D' if self.space3d else ''}{', adaptive' if adaptive else ''}"
-            f"{', cylinder elements' if elongated else ''}, "
+            f"{', cylinder elements' if elongated else ''}{f', a block of {LANE_BLOCK} fibres' if batched else ''}, "
             f"{_flow_text(linear, oscillating)}; {_effects_text(effects)}"
         )
+
+    def allocate(self, resolveds: list[ResolvedScene], lanes: int = 1) -> FibreLanes | ImplicitLanes:  # type: ignore[override]
+        """One fibre (``FibreLanes``), or fibres of one batch key in ``lanes`` lanes: those
+        beyond the fibres carry a copy of the first, marked STOPPED, stepped as the identity."""
+        if lanes == 1:
+            return super().allocate(resolveds)
+        singles = [fibre_arrays(r, self.history(r), np.zeros(0)) for r in resolveds]
+        fibres = singles + [singles[0]] * (lanes - len(singles))
+        slots = max(a.crossing_t.size for a in fibres)
+
+        def padded(array):
+            return np.concatenate([array, np.full(slots - array.size, np.nan)])
+
+        status = np.zeros(lanes, dtype=np.int64)
+        status[len(singles) :] = STOPPED
+        return ImplicitLanes(
+            np.stack([a.state for a in fibres]),
+            np.stack([a.history for a in fibres]),
+            np.stack([a.ks for a in fibres]),
+            np.stack([a.kb for a in fibres]),
+            np.stack([a.alpha for a in fibres]),
+            np.stack([a.npi for a in fibres]),
+            np.stack([a.work for a in fibres]),
+            np.zeros(self.system(resolveds[0]).size * lanes),
+            tuple(a.consts for a in fibres),
+            np.stack([a.orient for a in fibres]),
+            np.stack([a.counters for a in fibres]),
+            np.stack([padded(a.crossing_t) for a in fibres]),
+            np.stack([padded(a.crossing_defl) for a in fibres]),
+            np.stack([a.extremes for a in fibres]),
+            np.stack([a.failure for a in fibres]),
+            status,
+        )
+
+    def advance(self, kernel, lanes: FibreLanes | ImplicitLanes, n_steps: int, t_stop: float) -> None:  # type: ignore[override]
+        if isinstance(lanes, ImplicitLanes):
+            kernel(*lanes, n_steps)
+        else:
+            super().advance(kernel, lanes, n_steps, t_stop)
 
     def history(self, resolved: ResolvedScene) -> np.ndarray:
         return np.zeros((N_SPACE if self.space3d else N_STATE, resolved.elements))

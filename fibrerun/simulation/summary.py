@@ -15,6 +15,7 @@ from typing import Any, NamedTuple
 import numpy as np
 import pyarrow as pa
 
+from fibrerun.kernels.geometry import chord_deflection
 from fibrerun.kernels.guard import (
     BOND_STRAIN,
     DEFLECTION_MAX,
@@ -86,7 +87,9 @@ SUMMARY: tuple[Field, ...] = (
     Field("wall_s", F, "s", "kernel time of the run (a batched fibre's share of its batch)"),
     Field("compile_s", F, "s", "compiling or loading the run's kernel"),
     Field("error", S, None, "why a run diverged (or failed, in a campaign)"),
-    Field("stop_reason", S, None, "angle (phi reached stop.angle_deg), t_end, or diverged"),
+    Field(
+        "stop_reason", S, None, "angle (phi reached stop.angle_deg), t_end, classified (stop.classified), or diverged"
+    ),
     *(_crossing(a) for a in NAMED_ANGLES[4:]),
     Field("crossing_times", FLOATS, "t*", "every quarter-turn crossing reached: phi = 90, 180, 270, ... deg"),
     Field("quadrant_times", FLOATS, "t*", "the time each quarter turn took (at least four, None where not reached)"),
@@ -266,6 +269,20 @@ class KernelOutcome(NamedTuple):
     t_final: float
 
 
+CLASSIFIED = 3
+"""The driver's stop of a run that has decided its orbit class (``stop.classified``), beside
+the kernels' codes (``fibrerun.kernels.stepping``)."""
+
+STOP_REASONS = {STOPPED: "angle", CLASSIFIED: "classified", DIVERGED: "diverged"}
+
+
+def deflection_now(rows: np.ndarray, resolved: ResolvedScene) -> float:
+    """Chord deflection (fibre lengths) of a state or frame whose rows begin x, y (then z, in 3-D)."""
+    x, y = np.ascontiguousarray(rows[X]), np.ascontiguousarray(rows[Y])
+    z = np.ascontiguousarray(rows[PZ]) if resolved.plan.space == "3d" else None
+    return float(chord_deflection(x, y, z, 0.5 * resolved.element_length))
+
+
 def _finite_or_none(value: float) -> float | None:
     return float(value) if math.isfinite(value) else None
 
@@ -347,6 +364,13 @@ def shape_summary(extremes: np.ndarray, crossing_defl: list, profile_pct: float)
     return dict(zip(keys, values))
 
 
+def _deflections(resolved: ResolvedScene, outcome: KernelOutcome, crossings: dict[str, Any]) -> list:
+    """The chord deflections the orbit class reads: at each crossing, and at a classified stop
+    the straight shape that decided it (the run did not go on to show it straightening)."""
+    at_crossings = crossings["deflection_at_crossings"]
+    return at_crossings + [deflection_now(outcome.state, resolved)] if outcome.code == CLASSIFIED else at_crossings
+
+
 def summarise(
     resolved: ResolvedScene, outcome: KernelOutcome, wall_s: float, compile_s: float, lanes: int
 ) -> dict[str, Any]:
@@ -365,7 +389,7 @@ def summarise(
         "wall_s": wall_s,
         "compile_s": compile_s,
         "error": str(unstable) if unstable else None,
-        "stop_reason": "diverged" if unstable else ("angle" if outcome.code == STOPPED else "t_end"),
+        "stop_reason": "diverged" if unstable else STOP_REASONS.get(outcome.code, "t_end"),
         "max_relative_speed": float(extremes[RELATIVE_SPEED_MAX]),
         "max_tip_edge_slip_x": float(extremes[TIP_EDGE_SLIP_X_MAX]),
         "max_profile_pct": 100.0 * float(extremes[PROFILE_MAX]),
@@ -374,7 +398,7 @@ def summarise(
         "centroid_lag": centroid_lag(initial[X], initial[Y], outcome.state[X], outcome.t_final, resolved.fibre_length)
         if plan.flow.kind == SHEAR
         else None,
-        **shape_summary(extremes, crossings["deflection_at_crossings"], 100.0 * float(extremes[PROFILE_MAX])),
+        **shape_summary(extremes, _deflections(resolved, outcome, crossings), 100.0 * float(extremes[PROFILE_MAX])),
         "t_final": outcome.t_final,
         "steps_rejected": int(outcome.counters[REJECTED]),
         "element_steps": steps * resolved.elements,

@@ -534,17 +534,18 @@ def test_an_unreadable_result_file_is_quarantined_and_its_job_runs_again(tmp_pat
     root = tmp_path / "results"
     assert main(["campaign", str(path), "--results", str(root), "--workers", "1", "--no-progress"]) == 0
     broken = sorted((root / "small" / "results.parquet").glob("*.parquet"))[0]
+    lost = pq.read_metadata(broken).num_rows  # a task's rows share a file
     broken.write_bytes(broken.read_bytes()[:100])  # truncated, as by a full disk
     assert main(["status", str(root / "small")]) == 0
     out = capsys.readouterr().out
-    assert "5 jobs" in out and f"quarantined {root / 'small' / 'quarantine' / broken.name}" in out
+    assert f"{6 - lost} jobs" in out and f"quarantined {root / 'small' / 'quarantine' / broken.name}" in out
     assert not broken.exists()
     assert main(["campaign", str(path), "--results", str(root), "--workers", "1", "--no-progress"]) == 0
-    assert "(5 already done, 1 run)" in capsys.readouterr().out and len(table(root / "small")) == 6
+    assert f"({6 - lost} already done, {lost} run)" in capsys.readouterr().out and len(table(root / "small")) == 6
     kept = list((root / "small" / "quarantine").glob("*.parquet.*"))
     assert len(kept) == 2 and any(p.read_bytes()[:4] == b"PAR1" for p in kept)  # the file, never deleted
     broken.write_text("not parquet")
-    with pytest.warns(QuarantineWarning, match=broken.name):
+    with pytest.warns(QuarantineWarning, match=re.escape(broken.name)):
         assert main(["campaign", str(path), "--results", str(root), "--workers", "1", "--no-progress"]) == 0
 
 

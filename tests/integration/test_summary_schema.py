@@ -7,6 +7,7 @@ import math
 import warnings
 
 import numpy as np
+import pandas as pd
 import pytest
 from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
@@ -163,3 +164,25 @@ def test_a_row_with_an_unknown_key_is_refused(tmp_path):
     with pytest.raises(UnknownKeys, match="t810"):
         store.write({"job_id": "x", "status": "ok", "t810": 1.0}, {})
     assert not list(store.results_dir.glob("*.parquet"))
+
+
+def test_a_tasks_rows_share_a_file_and_a_rerun_replaces_its_row(tmp_path):
+    store = ResultStore(tmp_path)
+    store.prepare("name: c\n")
+    t0 = dt.datetime(2026, 1, 1, tzinfo=dt.UTC)
+    rows = [({"job_id": j, "status": "ok", "finished_at": t0}, None) for j in ("a", "b", "c")]
+    store.write_rows(rows, {"campaign": "c"})
+    assert [p.name for p in store.results_dir.glob("*.parquet")] == ["a+2.parquet"]
+    rerun = {"job_id": "b", "status": "diverged", "finished_at": t0 + dt.timedelta(hours=1)}
+    ResultStore(tmp_path).write(rerun, {"campaign": "c"})  # a later run finds b's earlier file itself
+    assert sorted(p.name for p in store.results_dir.glob("*.parquet")) == ["a+2.parquet", "b.parquet"]
+    direct = pd.read_parquet(store.results_dir)  # what a user reads: one row a job
+    assert dict(zip(direct["job_id"], direct["status"])) == {"a": "ok", "b": "diverged", "c": "ok"}
+    assert len(direct) == 3
+    # a crash between the new file and the rewrite of the old one leaves b twice: the latest wins
+    elsewhere = ResultStore(tmp_path / "elsewhere")
+    elsewhere.write({"job_id": "b", "status": "ok", "finished_at": t0}, {"campaign": "c"})
+    (elsewhere.results_dir / "b.parquet").rename(store.results_dir / "b+0.parquet")
+    assert len(pd.read_parquet(store.results_dir)) == 4  # b+0 and b both hold b
+    back = store.read()
+    assert len(back) == 3 and dict(zip(back["job_id"], back["status"]))["b"] == "diverged"

@@ -9,9 +9,9 @@ from fibrerun import load_scene, run_scene
 from fibrerun.campaigns.execute import lane_groups, spread
 from fibrerun.kernels.layout import LANE_BLOCK
 from fibrerun.kernels.tridiagonal import solve_exact, solve_listing
-from fibrerun.simulation import MAX_LANES, batch_key, lane_blocks, run_scenes
+from fibrerun.simulation import MAX_LANES, batch_key, block_min, lane_blocks, run_scenes
 from fibrerun.simulation.batching import BLOCK_MIN
-from fibrerun.simulation.schemes import ThesisLanes, ThesisScheme
+from fibrerun.simulation.schemes import ImplicitLanes, ThesisLanes, ThesisScheme
 
 from ..conftest import TRIAL_1B, merged
 
@@ -34,22 +34,6 @@ def same_result(a, b):
     np.testing.assert_array_equal(a.final_state, b.final_state)
     for field in ("t", "x", "y", "theta"):
         np.testing.assert_array_equal(getattr(a.trajectory, field), getattr(b.trajectory, field))
-
-
-def test_a_batch_gives_each_fibre_its_lone_run_bit_for_bit(monkeypatch):
-    resolved = [load_scene(s) for s in DIFFERENT]
-    assert len({batch_key(r) for r in resolved}) == 1
-    handed_on = []
-    alone = ThesisLanes.alone
-    monkeypatch.setattr(ThesisLanes, "alone", lambda args, b: handed_on.append(b) or alone(args, b))
-    batched = run_scenes(resolved)
-    assert [r.summary["lanes"] for r in batched] == [len(DIFFERENT)] * len(DIFFERENT)
-    assert len({r.summary["t_final"] for r in batched}) > 3  # they end at different times
-    assert len(handed_on) == BLOCK_MIN - 1  # the last ones went on alone
-    for r, b in zip(resolved, batched):
-        alone = run_scene(r)
-        assert alone.summary["lanes"] == 1
-        same_result(alone, b)
 
 
 @pytest.mark.parametrize(
@@ -112,6 +96,52 @@ def test_incompatible_scenes_run_apart_in_order():
     assert results[2].summary["scheme"] == "li-bdf2"
 
 
+IMPLICIT = [merged(s, integrator={"scheme": "li-bdf2", "dt": 0.01}) for s in DIFFERENT]
+INEXTENSIBLE_EXTENSION = [  # overdamped, inextensible, in planar extension, li-euler
+    merged(
+        s,
+        effects=["drag", "inextensible", "bending", "no_slip"],
+        integrator={"scheme": "li-euler", "dt": 0.01},
+        flow="planar_extension",
+        start={"tilt_deg": 40.0 + 5.0 * k, "shape": "arc", "curvature": 0.02},
+        stop={"angle_deg": None, "t_end": 4.0 + k},
+    )
+    for k, s in enumerate(DIFFERENT)
+]
+
+
+@pytest.mark.parametrize(
+    "scenes,lanes_type,fewest",
+    [
+        (DIFFERENT, ThesisLanes, BLOCK_MIN),
+        (IMPLICIT, ImplicitLanes, LANE_BLOCK - 1),
+        (INEXTENSIBLE_EXTENSION, ImplicitLanes, LANE_BLOCK - 1),
+    ],
+    ids=["thesis", "li-bdf2", "li-euler-inextensible"],
+)
+def test_a_batch_gives_each_fibre_its_lone_run_bit_for_bit(monkeypatch, scenes, lanes_type, fewest):
+    resolved = [load_scene(s) for s in scenes]
+    assert len({batch_key(r) for r in resolved}) == 1 and block_min(resolved[0]) == fewest
+    handed_on = []
+    alone = lanes_type.alone
+    monkeypatch.setattr(lanes_type, "alone", lambda args, b: handed_on.append(b) or alone(args, b))
+    batched = run_scenes(resolved)
+    assert [r.summary["lanes"] for r in batched] == [len(scenes)] * len(scenes)
+    assert len({r.summary["t_final"] for r in batched}) > 3  # they end at different times
+    assert len(handed_on) == fewest - 1  # the last ones went on alone
+    for r, b in zip(resolved, batched):
+        alone = run_scene(r)
+        assert alone.summary["lanes"] == 1
+        same_result(alone, b)
+
+
+def test_adaptive_and_interacting_implicit_fibres_run_alone():
+    adaptive = merged(IMPLICIT[0], integrator={"scheme": "li-euler", "dt": None, "adaptive": {"tol": 1e-4}})
+    interacting = merged(IMPLICIT[0], effects=[*IMPLICIT[0]["effects"], "hydrodynamic_interaction"])
+    assert batch_key(load_scene(adaptive)) is None and batch_key(load_scene(interacting)) is None
+    assert batch_key(load_scene(IMPLICIT[0])) != batch_key(load_scene(merged(IMPLICIT[0], integrator={"dt": 0.02})))
+
+
 def test_too_few_fibres_for_a_block_run_alone():
     results = run_scenes([load_scene(s) for s in DIFFERENT[: BLOCK_MIN - 1]])
     assert [r.summary["lanes"] for r in results] == [1] * (BLOCK_MIN - 1)
@@ -167,7 +197,8 @@ def test_batches_respect_the_width_and_keep_every_worker_busy(jobs, workers, sin
 
 def test_every_distinct_kernel_gets_warmed():
     """One representative per compiled kernel: fixed-step and adaptive li-euler differ, as
-    do a lone thesis-scheme fibre and a block, and blocks of different N; a pair runs alone."""
+    do a lone thesis-scheme fibre and a block, and blocks of different N; a pair runs alone;
+    a block's lone kernel comes with it (its last fibres go on alone)."""
     from fibrerun.campaigns.execute import kernel_representatives
     from fibrerun.campaigns.spec import Job
 
@@ -190,3 +221,7 @@ def test_every_distinct_kernel_gets_warmed():
     # with blocks of at most 2 the pair gets one too, and the trios run as a block and a single
     narrow = kernel_representatives([[lone], pair, trio], max_lanes=2)
     assert sorted(batched for _, batched in narrow) == [False, True]
+    # a block of li-bdf2 fibres: its block kernel and its lone kernel; three run alone
+    assert [b for _, b in kernel_representatives([[job(s) for s in IMPLICIT[:3]]])] == [False]
+    implicit = [job(s) for s in IMPLICIT]  # a block: as many as its block_min
+    assert sorted(batched for _, batched in kernel_representatives([implicit])) == [False, True]

@@ -80,6 +80,14 @@ BAD = [
     (edit("stop: {angle_deg: 360}", "stop: {angle_deg: 360, when: later}"), 15, "stop.when", "unknown key"),
     (edit("record: {every: 0.1}", "record: {every: 0}"), 16, "record.every", "greater than 0"),
     (
+        edit("start: centred", "start: {shape: arc, curvature: 0.05}").replace(
+            "stop: {angle_deg: 360}", "stop: {angle_deg: 360, classified: true}"
+        ),
+        15,
+        "stop.classified",
+        "counts as straight (chord deflection below 0.02 fibre lengths; this one 0.0996)",
+    ),
+    (
         edit("  inertia: sphere", "  inertia: sphere\n  kinks: [{at: 0.02, factor: 0.2}]"),
         8,
         "fibre.kinks.0.at",
@@ -243,3 +251,25 @@ def test_a_scene_without_an_integrator_gets_a_stable_scheme_at_a_safe_step():
     data["effects"] = [*data["effects"], "angular_correction"]
     scene = validate_scene(Located(data=data, source="x.yaml"))
     assert (scene.integrator.scheme, scene.integrator.dt) == ("thesis", "auto")
+
+
+@pytest.mark.parametrize("elements,curvature", [(21, 0.01), (20, 0.01), (100, 1.0e-4), (10, -0.05)])
+def test_the_starts_chord_deflection_is_that_of_its_element_centres(elements, curvature):
+    import numpy as np
+
+    from fibrerun.kernels.geometry import chord_deflection
+
+    scene = {
+        "fibre": {"elements": elements, "k_el": 1.0e4, "Re_p": 0.1},
+        "start": {"shape": "arc", "curvature": curvature},
+        "effects": ["drag", "stretching", "bending", "no_slip"],
+        "stop": {"angle_deg": 360},
+    }
+    resolved = load_scene(scene)
+    state, _, _ = resolved.initial_state()
+    measured = chord_deflection(np.ascontiguousarray(state[0]), np.ascontiguousarray(state[1]), None, 1.0)
+    bound = resolved.scene.start.chord_deflection(elements)
+    # the sagitta: the middle centre's distance for odd N; for even N the middle two centres sit
+    # half a step either side of the apex, a little nearer the chord
+    slack = 1.0 + 2.0 / (elements - 1) ** 2
+    assert bound == pytest.approx(measured, rel=1e-12) if elements % 2 else measured < bound < slack * measured

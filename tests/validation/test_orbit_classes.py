@@ -55,6 +55,22 @@ def test_series3_is_classified_as_the_thesis_describes_it(series3_converged, tri
         assert summary["curvature_odd_fraction"] == pytest.approx(1.0, abs=1e-9)
 
 
+@pytest.mark.parametrize("trial", sorted(THESIS_WORDS))
+def test_a_run_stopped_once_classified_gives_the_class_of_the_whole_turn(series3_converged, trial):
+    campaign = load_campaign(ROOT / "campaigns" / "series3.yaml")
+    job = next(j for j in campaign.jobs if j.trial == f"{trial}/model/dt=0.01")
+    scene = job.resolved.scene.model_dump(mode="json")
+    early = run_scene(load_scene({**scene, "stop": {**scene["stop"], "classified": True}})).summary
+    full = series3_converged[trial]
+    assert early["stop_reason"] == "classified" and full["stop_reason"] == "angle"
+    assert early["orbit_class"] == full["orbit_class"] == THESIS_WORDS[trial]
+    assert early["buckling_shape"] == full["buckling_shape"]
+    # the same run up to its stop, bit for bit; it stops after half a turn, before three quarters
+    assert early["t90"] == full["t90"] and early["t180"] == full["t180"]
+    assert early["t270"] is None and early["TG"] is None
+    assert full["t180"] <= early["t_final"] < full["t270"]
+
+
 def test_series3_bends_more_as_it_softens(series3_converged):
     shortening = [series3_converged[t]["shortening_max"] for t in sorted(THESIS_WORDS)]
     assert shortening == sorted(shortening)
