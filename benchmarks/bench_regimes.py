@@ -7,8 +7,9 @@
    (a fresh process each, kernels already in the disk cache), each variant run ``--repeats``
    times in turn, and whether the early stop reads the whole turn's classes.
 2. The regime map, ``campaigns/regimes-10k.yaml`` (10 000 runs, N = 10 to 100, mu_bar over four
-   decades; li-euler with error-controlled steps), or ``--map-runs`` of its jobs, on a local
-   cluster of 2 workers, then on an external dask scheduler (``dask scheduler`` with ``dask
+   decades; li-euler with error-controlled steps, each run stopped once classified), or
+   ``--map-runs`` of its jobs, on a local cluster of 2 workers (the default kind, then the
+   other: threads or processes), then on an external dask scheduler (``dask scheduler`` with ``dask
    worker`` processes, the same ``--scheduler`` a user would give) with 1 and 2 worker
    processes: wall time, and the speed-up per worker.
 
@@ -28,6 +29,8 @@ import time
 from pathlib import Path
 
 import yaml
+
+from fibrerun.campaigns.execute import THREADED_JOBS
 
 ROOT = Path(__file__).resolve().parents[1]
 BIN = Path(sys.executable).parent
@@ -152,7 +155,11 @@ def main() -> None:
         map_path.write_text(yaml.safe_dump(spec, sort_keys=False))
         runs = len(spec["sweep"]["fibre.elements"]) * 1000
         local = campaign([str(map_path), "--out", str(tmp / "map-local"), "--workers", "2"])
-        print(f"regime map, {runs} runs: {local:.0f} s on 2 local workers ({1e3 * local / runs:.1f} ms a run)")
+        kind = "processes" if runs > THREADED_JOBS else "threads"
+        print(f"regime map, {runs} runs: {local:.0f} s on 2 local worker {kind} ({1e3 * local / runs:.1f} ms a run)")
+        other = "--threads" if kind == "processes" else "--processes"
+        wall = campaign([str(map_path), "--out", str(tmp / "map-other"), "--workers", "2", other])
+        print(f"regime map, {runs} runs: {wall:.0f} s on 2 local workers with {other}")
         scheduler_walls = {}
         for workers in (1, 2):
             with external_cluster(workers) as address:

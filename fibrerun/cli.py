@@ -1,7 +1,7 @@
 """The ``fibrerun`` command.
 
 - ``fibrerun run SCENE.yaml [--json] [--out DIR]`` runs one scene;
-- ``fibrerun campaign FILE [--dry-run] [--workers N] [--processes] [--scheduler ADDRESS] [--out DIR] [--force]``
+- ``fibrerun campaign FILE [--dry-run] [--workers N] [--processes | --threads] [--scheduler ADDRESS] [--out DIR] [--force]``
   runs a campaign on dask;
 - ``fibrerun status DIR`` summarises a results folder;
 - ``fibrerun warm [FILE ...]`` compiles the kernels the files need, ahead of their runs;
@@ -296,11 +296,21 @@ def build_parser() -> argparse.ArgumentParser:
     camp = sub.add_parser("campaign", help="run a campaign (a series of scenes) on dask")
     camp.add_argument("file", nargs="+", help="campaign YAML file(s); several share one cluster, longest jobs first")
     camp.add_argument("--dry-run", action="store_true", help="list the jobs and their estimated cost; run nothing")
-    camp.add_argument(
-        "--workers", type=int, default=None, help="local workers, threads of this process (default: one per core)"
+    camp.add_argument("--workers", type=int, default=None, help="local workers (default: one per core)")
+    kind = camp.add_mutually_exclusive_group()
+    kind.add_argument(
+        "--processes",
+        action="store_const",
+        const=True,
+        default=None,
+        help="local workers as processes (default beyond 500 jobs: each job isolated, about 2 s to start)",
     )
-    camp.add_argument(
-        "--processes", action="store_true", help="local workers as separate processes (each job isolated; slower start)"
+    kind.add_argument(
+        "--threads",
+        action="store_const",
+        const=False,
+        dest="processes",
+        help="local workers as threads of this process (default up to 500 jobs: they start at once)",
     )
     camp.add_argument("--scheduler", metavar="ADDRESS", help="run on an existing dask cluster instead")
     camp.add_argument(

@@ -1,12 +1,12 @@
-"""Running a campaign's jobs on dask: a LocalCluster of threads (or of processes), or an
+"""Running a campaign's jobs on dask: a LocalCluster of threads or of processes, or an
 existing cluster.
 
-- A LocalCluster's workers are threads of the client's process by default: the kernels
-  release the GIL, so they run in parallel, and the workers share the client's compiled
-  kernels; a campaign of small jobs then starts in a fraction of a second rather than the
-  seconds that worker processes take to import fibrerun and load the kernels. Worker
-  processes (``processes=True``) isolate the jobs from each other and from the client; they
-  start in the background while the client plans the tasks and compiles the kernels.
+- A LocalCluster's workers are threads of the client's process for a campaign of up to
+  ``THREADED_JOBS`` jobs, processes for more (``local_processes``; ``processes`` forces
+  either). Threads start at once and share the client's compiled kernels, which release the
+  GIL, but the jobs' Python (scene, driver, summary) and the client's writing take turns on
+  it; processes take about 2 s to import fibrerun and load the kernels, started in the
+  background while the client plans the tasks and compiles, and isolate the jobs.
 - Kernels are compiled once in the client before any job starts, then loaded by the workers
   (a local cluster's by their first task, since they share the client's cache; an external
   cluster's one worker at a time, since they may compile into a shared folder), so no two
@@ -206,21 +206,36 @@ class CampaignRun:
     campaign: Campaign | None = None
 
 
+THREADED_JOBS = 500
+"""Most jobs a campaign runs on local threads rather than processes. Measured here on 2
+workers (``benchmarks/bench_regimes.py``): the 200-run sweep in 8.0 s on threads, 8.9 s on
+processes; 3000 runs of the regime map (5 to 30 ms each, li-euler adaptive) 38 to 40 s on
+threads, 23 to 27 s on processes."""
+
+
+def local_processes(jobs: int, processes: bool | None = None) -> bool:
+    """Whether a local cluster for ``jobs`` jobs has worker processes (``processes`` if given)."""
+    return jobs > THREADED_JOBS if processes is None else processes
+
+
 class _Cluster:
     """The dask client, opened in a background thread from the first round on, and closed once."""
 
-    def __init__(self, workers: int | None, scheduler: str | None, processes: bool = False):
+    def __init__(self, workers: int | None, scheduler: str | None, processes: bool | None = None):
         from dask.system import CPU_COUNT
 
         self.local = scheduler is None
         self._workers = workers or CPU_COUNT
         self._scheduler = scheduler
-        self._processes = processes
+        self._choice = processes
+        self._processes = False
         self._pool = ThreadPoolExecutor(1, thread_name_prefix="fibrerun-cluster")
         self._opening: Future | None = None
 
-    def start(self) -> None:
+    def start(self, jobs: int) -> None:
+        """Open the cluster for a first round of ``jobs`` jobs (later calls: nothing)."""
         if self._opening is None:
+            self._processes = local_processes(jobs, self._choice)
             self._opening = self._pool.submit(self._open)
 
     def _open(self):
@@ -241,8 +256,7 @@ class _Cluster:
 
     @property
     def client(self):
-        self.start()
-        assert self._opening is not None
+        assert self._opening is not None, "start the cluster first"
         return self._opening.result()[0]
 
     @property
@@ -268,7 +282,7 @@ def run_campaigns(
     *,
     workers: int | None = None,
     scheduler: str | None = None,
-    processes: bool = False,
+    processes: bool | None = None,
     force: bool = False,
     progress: bool = True,
     batch_cost: float = DEFAULT_BATCH_COST,
@@ -279,10 +293,10 @@ def run_campaigns(
 
     A job that two campaigns share (the same scene) runs once; its row goes to each
     campaign's store. Each results folder is held for the run (``StoreBusy`` if another
-    live run holds it). Without a ``scheduler``, ``workers`` threads of this process run the
-    jobs (``processes``: worker processes). ``max_lanes`` caps the fibres of one batched kernel call (1: none
-    batched; default ``fibrerun.simulation.MAX_LANES``). Returns each campaign's
-    ``CampaignRun`` by name.
+    live run holds it). Without a ``scheduler``, ``workers`` local workers run the jobs:
+    threads of this process or processes (``processes``; None: ``local_processes``).
+    ``max_lanes`` caps the fibres of one batched kernel call (1: none batched; default
+    ``fibrerun.simulation.MAX_LANES``). Returns each campaign's ``CampaignRun`` by name.
     """
     with contextlib.ExitStack() as locks:
         for root in dict.fromkeys(store.root.resolve() for _, store in campaigns):
@@ -316,7 +330,7 @@ def _run_locked(
         rounds = 0
         while True:
             if owners:
-                cluster.start()
+                cluster.start(len(owners))
                 if not _run_round(cluster, campaigns, owners, reports, progress, batch_cost, max_lanes, say):
                     break
             rounds += 1

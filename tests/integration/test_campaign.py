@@ -82,6 +82,23 @@ def test_local_cluster_campaign_matches_fibrerun_run(tmp_path):
     assert (df["lanes"] == 3).all()  # same N, dt and effects: batched by themselves, one batch per worker
 
 
+def test_local_worker_processes_give_the_threads_results(tmp_path, monkeypatch):
+    from fibrerun.campaigns import execute
+
+    opened = []
+    cluster = execute._Cluster
+    monkeypatch.setattr(execute, "_Cluster", lambda *a: opened.append(a) or cluster(*a))
+    path = write_campaign(tmp_path, SMALL)
+    for kind in ("--threads", "--processes"):
+        assert (
+            main(["campaign", str(path), "--out", str(tmp_path / kind), "--workers", "2", kind, "--no-progress"]) == 0
+        )
+    assert [a[2] for a in opened] == [False, True]
+    assert_same_results(table(tmp_path / "--threads"), table(tmp_path / "--processes"))
+    assert not execute.local_processes(execute.THREADED_JOBS) and execute.local_processes(execute.THREADED_JOBS + 1)
+    assert execute.local_processes(1, True) and not execute.local_processes(10**6, False)
+
+
 def test_rerun_skips_done_jobs_and_force_reruns(tmp_path, capsys):
     path = write_campaign(tmp_path, {**SMALL, "trials": {"stiff": {}}})
     out = tmp_path / "out"
