@@ -2,8 +2,8 @@
 
 1. The held-out sweep: 200 runs of N = 20, k_el over four decades (1e3 to 1e7), one turn each
    from upright, li-bdf2 at dt = 0.01; beside it the same runs stopped once classified
-   (``stop.classified``), on worker processes (``--processes``) rather than threads, and at
-   dt: auto; wall time of ``fibrerun campaign`` on 2 local workers, cluster start-up included
+   (``stop.classified``), on worker processes (``--processes``) rather than threads, with
+   error-controlled steps (adaptive li-bdf2, tol 1e-4), and at dt: auto; wall time of ``fibrerun campaign`` on 2 local workers, cluster start-up included
    (a fresh process each, kernels already in the disk cache), each variant run ``--repeats``
    times in turn, and whether the early stop reads the whole turn's classes.
 2. The regime map, ``campaigns/regimes-10k.yaml`` (10 000 runs, N = 10 to 100, mu_bar over four
@@ -108,16 +108,18 @@ def main() -> None:
     print(f"# {os.cpu_count()} cores; each line a fresh fibrerun process, kernels in the disk cache")
     with tempfile.TemporaryDirectory() as tmp:
         tmp = Path(tmp)
-        variants = {  # name: (dt, stop, extra arguments)
-            "dt = 0.01, threads": (0.01, {"angle_deg": 360}, []),
-            "dt = 0.01, stopped once classified": (0.01, {"angle_deg": 360, "classified": True}, []),
-            "dt = 0.01, worker processes": (0.01, {"angle_deg": 360}, ["--processes"]),
+        fixed = SWEEP["base"]["integrator"]
+        adaptive = {"scheme": "li-bdf2", "adaptive": {"tol": 1.0e-4}}
+        variants = {  # name: (integrator, stop, extra arguments)
+            "dt = 0.01, threads": (fixed, {"angle_deg": 360}, []),
+            "dt = 0.01, stopped once classified": (fixed, {"angle_deg": 360, "classified": True}, []),
+            "dt = 0.01, worker processes": (fixed, {"angle_deg": 360}, ["--processes"]),
+            "adaptive, tol = 1e-4": (adaptive, {"angle_deg": 360}, []),
         }
         walls: dict[str, list[float]] = {name: [] for name in variants}
         for repeat in range(args.repeats):
-            for k, (name, (dt, stop, extra)) in enumerate(variants.items()):
-                spec = {**SWEEP, "base": {**SWEEP["base"], "stop": stop}}
-                spec["base"]["integrator"] = {**SWEEP["base"]["integrator"], "dt": dt}
+            for k, (name, (integrator, stop, extra)) in enumerate(variants.items()):
+                spec = {**SWEEP, "base": {**SWEEP["base"], "stop": stop, "integrator": integrator}}
                 path = tmp / f"sweep-{k}.yaml"
                 path.write_text(yaml.safe_dump(spec, sort_keys=False))
                 if repeat == 0:
@@ -131,14 +133,20 @@ def main() -> None:
             )
         import pandas as pd
 
-        whole, early = (
+        whole, early, adaptive_rows = (
             pd.read_parquet(tmp / f"sweep-{k}-0" / "results.parquet").set_index("fibre.youngs_modulus").sort_index()
-            for k in (0, 1)
+            for k in (0, 1, 3)
         )
         same = int((whole["orbit_class"] == early["orbit_class"]).sum())
         print(
             f"stopped once classified: the whole turn's class in {same} of {len(whole)}, "
             f"{(early['steps'] / whole['steps']).mean():.2f} of the steps"
+        )
+        same = int((whole["orbit_class"] == adaptive_rows["orbit_class"]).sum())
+        drift = (adaptive_rows["TG"] / whole["TG"] - 1.0).abs().max()
+        print(
+            f"adaptive li-bdf2: the class of dt = 0.01 in {same} of {len(whole)}, TG within {100 * drift:.2f} %, "
+            f"{adaptive_rows['steps'].sum() / whole['steps'].sum():.3f} of the steps (three solves each)"
         )
         spec = {**SWEEP, "base": {**SWEEP["base"], "integrator": {**SWEEP["base"]["integrator"], "dt": "auto"}}}
         path = tmp / "sweep-auto.yaml"

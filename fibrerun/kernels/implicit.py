@@ -61,6 +61,7 @@ from fibrerun.kernels.layout import (
     LI_XS,
     LI_YS,
     ORIENT_H,
+    ORIENT_H_LAST,
     ORIENT_T,
     PZ,
     QW,
@@ -98,14 +99,19 @@ def system_size(elements: int, inextensible: bool, interaction: bool = False) ->
 
 
 @functools.cache
-def make_plane_step(bdf2: bool, effects, linear_flow: bool, oscillating: bool, elongated: bool):
+def make_plane_step(bdf2: bool, effects, linear_flow: bool, oscillating: bool, elongated: bool, variable=False):
     """The planar step of ``make_implicit_advance`` in the two parts that one fibre, or each
     lane of a batch (``make_implicit_lanes_advance``), does around its linear solve:
     ``assemble(state, history, ks, kb, work, c, h, second_order, t_new, ab, rhs)`` writes the
     step's banded system (Eqs. 2.27-2.29 linearised, the no-slip rows, the module's) into a
     zeroed band ``ab`` and ``rhs`` (a fibre's own, or views of one lane of a batch's) and
     returns hh; ``take(state, history, work, rhs, hh)`` moves the fibre to the solution. One
-    source for both, so a lane's numbers are a lone fibre's, bit for bit."""
+    source for both, so a lane's numbers are a lone fibre's, bit for bit.
+
+    With ``variable`` (adaptive li-bdf2) a second-order step takes the variable-step BDF2
+    weights for ``ratio`` w = h / h_prev: r* = ((1 + w)^2 r_n - w^2 r_n-1) / (1 + 2w),
+    hh = h (1 + w) / (1 + 2w), the predicted end r_n + w (r_n - r_n-1); w = 1 is the fixed
+    step's scheme (whose arithmetic the fixed-step kernels keep, ``variable`` False)."""
     drag, inertia, stretching = effects.drag, effects.inertia, effects.stretching
     inextensible, bending, no_slip = effects.inextensible, effects.bending, effects.no_slip
     interaction = effects.hydrodynamic_interaction
@@ -113,7 +119,7 @@ def make_plane_step(bdf2: bool, effects, linear_flow: bool, oscillating: bool, e
     KL = S + 2
 
     @inlined_kernel
-    def assemble(state, history, ks, kb, work, c, h, second_order, t_new, ab, rhs):
+    def assemble(state, history, ks, kb, work, c, h, second_order, t_new, ab, rhs, ratio=1.0):
         """Write the step of size h ending at t_new into the zeroed band ``ab`` and ``rhs``;
         returns the position coupling hh (r = r* + hh V)."""
         x, y, theta, u, v, w = state[0], state[1], state[2], state[3], state[4], state[5]
@@ -128,10 +134,19 @@ def make_plane_step(bdf2: bool, effects, linear_flow: bool, oscillating: bool, e
         g = flow_now(c, t_new, oscillating)
         hh = 2.0 * h / 3.0 if second_order else h
         gamma = 1.5 if second_order else 1.0
+        now = (1.0 + ratio) ** 2 / (1.0 + 2.0 * ratio)  # variable-step weights of r_n and r_n-1
+        before = ratio * ratio / (1.0 + 2.0 * ratio)
+        if variable and second_order:
+            hh = h * (1.0 + ratio) / (1.0 + 2.0 * ratio)
+            gamma = (1.0 + 2.0 * ratio) / (1.0 + ratio)
         mt = gamma * c.c_tr / h if inertia else 0.0
         mr = gamma * c.c_rot / h if inertia else 0.0
         for i in range(n):
-            if second_order:
+            if variable and second_order:
+                xs[i] = now * x[i] - before * history[0, i]
+                ys[i] = now * y[i] - before * history[1, i]
+                ths[i] = now * theta[i] - before * history[2, i]
+            elif second_order:
                 xs[i] = (4.0 * x[i] - history[0, i]) / 3.0
                 ys[i] = (4.0 * y[i] - history[1, i]) / 3.0
                 ths[i] = (4.0 * theta[i] - history[2, i]) / 3.0
@@ -140,8 +155,12 @@ def make_plane_step(bdf2: bool, effects, linear_flow: bool, oscillating: bool, e
         bond_frames(xs[:n], ys[:n], nx, ny, length)
         if second_order:  # the predicted end of the step, for the no-slip frames
             for i in range(n):
-                px[i] = 2.0 * x[i] - history[0, i]
-                py[i] = 2.0 * y[i] - history[1, i]
+                if variable:
+                    px[i] = x[i] + ratio * (x[i] - history[0, i])
+                    py[i] = y[i] + ratio * (y[i] - history[1, i])
+                else:
+                    px[i] = 2.0 * x[i] - history[0, i]
+                    py[i] = 2.0 * y[i] - history[1, i]
             bond_frames(px[:n], py[:n], cx, cy, clen)
         else:
             bond_frames(x, y, cx, cy, clen)
@@ -151,6 +170,8 @@ def make_plane_step(bdf2: bool, effects, linear_flow: bool, oscillating: bool, e
             ax = ay = z00 = z01 = z11 = 0.0  # a longer element's axis and friction
             if elongated:
                 th = 2.0 * theta[i] - history[2, i] if second_order else theta[i]
+                if variable and second_order:
+                    th = theta[i] + ratio * (theta[i] - history[2, i])
                 ax, ay = -math.sin(th), math.cos(th)
                 z00, z01, z11, a00, a01, a10, a11 = cylinder_drag_rows(
                     ax, ay, c.drag_parallel, c.drag_perpendicular, ge[0], ge[1], ge[2], ge[3], hh
@@ -170,7 +191,11 @@ def make_plane_step(bdf2: bool, effects, linear_flow: bool, oscillating: bool, e
                 band_add(ab, KL, b + 1, b + 1, mt + dt_)
             band_add(ab, KL, b + 2, b + 2, mr + dr_)
             if inertia:
-                if second_order:
+                if variable and second_order:  # C (V - V*) / hh, V* weighted as r*
+                    rhs[b] = c.c_tr / hh * (now * u[i] - before * history[3, i])
+                    rhs[b + 1] = c.c_tr / hh * (now * v[i] - before * history[4, i])
+                    rhs[b + 2] = c.c_rot / hh * (now * w[i] - before * history[5, i])
+                elif second_order:
                     rhs[b] = c.c_tr / (2.0 * h) * (4.0 * u[i] - history[3, i])
                     rhs[b + 1] = c.c_tr / (2.0 * h) * (4.0 * v[i] - history[4, i])
                     rhs[b + 2] = c.c_rot / (2.0 * h) * (4.0 * w[i] - history[5, i])
@@ -280,10 +305,11 @@ def make_implicit_advance(
     ks, kb, alpha, npi, work, system, c, orient, counters, crossing_t, crossing_defl,
     extremes, failure, n_steps, t_stop)`` and returns the codes of ``make_thesis_advance``.
 
-    With ``adaptive`` (li-euler only) the step size is controlled by step doubling: one step
-    of h against two of h/2; the difference estimates the local error of the finer result,
-    which is accepted, extrapolated (2 fine - coarse, second order), when the difference in
-    positions is below ``c.tol`` fibre lengths. The kernel then advances to ``t_stop``;
+    With ``adaptive`` the step size is controlled by step doubling: one step of h against two
+    of h/2; the difference estimates the local error of the finer result, which is accepted
+    when the difference in positions is below ``c.tol`` fibre lengths: li-euler's
+    extrapolated (2 fine - coarse, second order), li-bdf2's as it is, its steps variable-step
+    BDF2 (``make_plane_step``; in the plane). The kernel then advances to ``t_stop``;
     ``counters[REJECTED]`` counts rejected steps and ``orient[ORIENT_T]``, ``orient[ORIENT_H]``
     hold t and the next h.
 
@@ -297,7 +323,7 @@ def make_implicit_advance(
     (``c.strain_coupling``), and bonds, contacts and the guard read lengths in alpha.
     """
     step_3d = make_implicit_step_3d(bdf2, effects, oscillating)
-    assemble, take = make_plane_step(bdf2, effects, linear_flow, oscillating, elongated)
+    assemble, take = make_plane_step(bdf2, effects, linear_flow, oscillating, elongated, adaptive and bdf2)
     interaction = effects.hydrodynamic_interaction
     S = stride(effects.inextensible)
     KL = S + 2
@@ -337,12 +363,13 @@ def make_implicit_advance(
         gradient = np.zeros((3, 3))
         spin = np.zeros(3)
 
-        def one_step(h, second_order, t_new):
-            """One step of size h, ending at t_new, in place; False if the system is singular."""
+        def one_step(h, second_order, t_new, ratio):
+            """One step of size h, ending at t_new, in place (li-bdf2 adaptive: ``ratio`` h over
+            the last step); False if the system is singular."""
             if space3d:
                 return step_3d(state, history, ks, kb, work, system, c, counters, h, second_order, t_new)
             ab[:, :] = 0.0
-            hh = assemble(state, history, ks, kb, work, c, h, second_order, t_new, ab, rhs)
+            hh = assemble(state, history, ks, kb, work, c, h, second_order, t_new, ab, rhs, ratio)
             if interaction:
                 gr = flow_now(c, t_new, oscillating) if linear_flow else (0.0, 1.0, 0.0, 0.0, -0.5)
                 gradient[0, 0], gradient[0, 1], gradient[1, 0], gradient[1, 1], spin[2] = gr
@@ -366,13 +393,20 @@ def make_implicit_advance(
                 x, y, theta, u, v, w, t, h, c, orient, counters, crossing_t, crossing_defl, extremes, failure
             )
 
+        def growth(err):
+            """The step's factor (with a margin of 0.9) for an error estimate err (1: at the
+            tolerance), before its bounds: one step against
+            two halves differs by O(h^2) for li-euler (then extrapolated to second order), by
+            O(h^3) for li-bdf2 (whose finer result is kept)."""
+            return 0.9 * err ** (-1.0 / 3.0) if bdf2 else 0.9 / np.sqrt(err)
+
         def fail_singular(t):
             record_singular(failure, t, counters[STEPS] + 1)
             return DIVERGED
 
         if not adaptive:
             for _ in range(n_steps):
-                if not one_step(c.dt, bdf2 and counters[HISTORY_STEPS] > 0, (counters[STEPS] + 1) * c.dt):
+                if not one_step(c.dt, bdf2 and counters[HISTORY_STEPS] > 0, (counters[STEPS] + 1) * c.dt, 1.0):
                     return fail_singular((counters[STEPS] + 1) * c.dt)
                 code = after((counters[STEPS] + 1) * c.dt, c.dt)
                 if code != RUNNING:
@@ -381,6 +415,7 @@ def make_implicit_advance(
 
         start = np.empty_like(state)
         coarse = np.empty_like(state)
+        history0 = np.empty_like(history)
         alpha0 = np.empty_like(alpha)
         npi0 = np.empty_like(npi)
         t = orient[ORIENT_T]
@@ -389,15 +424,19 @@ def make_implicit_advance(
         while t < t_stop - 1e-12 * max(1.0, t_stop):
             h = min(h, t_stop - t)
             start[:, :] = state
+            history0[:, :] = history
             alpha0[:] = alpha
             npi0[:] = npi
-            if not one_step(h, False, t + h):
+            second = bdf2 and counters[HISTORY_STEPS] > 0
+            last = orient[ORIENT_H_LAST]
+            if not one_step(h, second, t + h, h / last):
                 return fail_singular(t + h)
             coarse[:, :] = state
             state[:, :] = start
+            history[:, :] = history0
             alpha[:] = alpha0
             npi[:] = npi0
-            if not (one_step(0.5 * h, False, t + 0.5 * h) and one_step(0.5 * h, False, t + h)):
+            if not (one_step(0.5 * h, second, t + 0.5 * h, 0.5 * h / last) and one_step(0.5 * h, bdf2, t + h, 1.0)):
                 return fail_singular(t + h)
             err = 0.0
             for i in range(n):
@@ -406,10 +445,11 @@ def make_implicit_advance(
                     err = max(err, abs(state[PZ, i] - coarse[PZ, i]))
             err *= scale
             if err <= 1.0:
-                for r in range(state.shape[0]):
+                for r in range(state.shape[0] if not bdf2 else 0):
                     for i in range(n):
                         state[r, i] = 2.0 * state[r, i] - coarse[r, i]
-                if space3d:  # the extrapolated quaternions back to unit length
+                orient[ORIENT_H_LAST] = 0.5 * h
+                if space3d and not bdf2:  # the extrapolated quaternions back to unit length
                     for i in range(n):
                         norm = np.sqrt(np.sum(state[QW : QZ + 1, i] ** 2))
                         for r in range(QW, QZ + 1):
@@ -417,16 +457,17 @@ def make_implicit_advance(
                 t += h
                 orient[ORIENT_T] = t
                 code = after(t, h)
-                h *= min(4.0, 0.9 / np.sqrt(max(err, 1e-16)))
+                h *= min(2.0 if bdf2 else 4.0, growth(max(err, 1e-16)))  # li-bdf2: step ratios below 1 + sqrt 2
                 orient[ORIENT_H] = h
                 if code != RUNNING:
                     return code
             else:
                 state[:, :] = start
+                history[:, :] = history0
                 alpha[:] = alpha0
                 npi[:] = npi0
                 counters[REJECTED] += 1
-                h *= max(0.2, 0.9 / np.sqrt(err))
+                h *= max(0.2, growth(err))
                 orient[ORIENT_H] = h
                 if h < 1e-12:
                     return fail_singular(t)

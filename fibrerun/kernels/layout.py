@@ -62,10 +62,10 @@ N_COUNTERS = 4
 # ``failure``: t, step, bond, value, quantity code (``fibrerun.kernels.guard``).
 N_FAILURE = 5
 
-# ``orient`` of one fibre: the end-to-end vector after the last step, the time reached and
-# the next step (adaptive stepping).
-ORIENT_T, ORIENT_H = 2, 3
-N_ORIENT = 4
+# ``orient`` of one fibre: the end-to-end vector after the last step, the time reached, the
+# next step and the last one (adaptive stepping; li-bdf2's step ratio).
+ORIENT_T, ORIENT_H, ORIENT_H_LAST = 2, 3, 4
+N_ORIENT = 5
 
 # A 3-D chain's state (N_SPACE, N): centres, orientation quaternions (w, x, y, z), velocities
 # and angular velocities, in a_o and t* = tG. Rows 0 and 1 are x and y, as in the plane.

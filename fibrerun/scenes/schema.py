@@ -409,7 +409,7 @@ class Integrator(_Strict):
     the printed, inexact subroutine); ``li-euler`` and ``li-bdf2`` are linearly implicit,
     first and second order, with the no-slip condition exact. ``dt: auto`` picks a safe
     step (``fibrerun.physics.stability``); ``adaptive: {tol: 1.0e-6}`` in place of dt controls the
-    step by its error (li-euler with step doubling).
+    step by its error, by step doubling (li-euler; li-bdf2 in the plane, variable-step BDF2).
     """
 
     scheme: Literal[SCHEMES] = "thesis"  # type: ignore[valid-type]
@@ -423,8 +423,8 @@ class Integrator(_Strict):
             raise At("tridiagonal", "the listing's tridiagonal routine belongs to the thesis scheme")
         if (self.dt is None) == (self.adaptive is None):
             raise At("dt", "give dt (a number or auto) or adaptive: {tol: ...}, one of them")
-        if self.adaptive is not None and self.scheme != "li-euler":
-            raise At("adaptive", "adaptive stepping (step doubling) is implemented for li-euler")
+        if self.adaptive is not None and self.scheme not in IMPLICIT:
+            raise At("adaptive", f"adaptive stepping (step doubling) is implemented for {' and '.join(IMPLICIT)}")
         return self
 
 
@@ -590,6 +590,8 @@ class Scene(_Strict):
                 raise At("integrator.tridiagonal", "the printed tridiagonal routine solves the planar system only")
             if self.start.element_angles == "zero":
                 raise At("start.element_angles", "zero is the listing's planar convention; in 3-D use along")
+            if self.integrator.adaptive is not None and self.integrator.scheme == "li-bdf2":
+                raise At("integrator.adaptive", "adaptive li-bdf2 runs in the x-y plane; in 3-D use li-euler")
         self._elongated_elements()
         if self.motion == "rigid" and self.start.shape != "straight":
             raise At("start.shape", "the rigid model is straight; a bent start needs motion: chain")

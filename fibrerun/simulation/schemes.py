@@ -116,7 +116,7 @@ def fibre_arrays(
     n = resolved.elements
     state, alpha, npi = resolved.initial_state()
     ks, kb = resolved.bond_constants()
-    orient = np.array([state[X, -1] - state[X, 0], state[Y, -1] - state[Y, 0], 0.0, resolved.dt])
+    orient = np.array([state[X, -1] - state[X, 0], state[Y, -1] - state[Y, 0], 0.0, resolved.dt, resolved.dt])
     counters = np.zeros(N_COUNTERS, dtype=np.int64)
     counters[QUARTERS] = math.floor(resolved.scene.start.tilt / 90.0)
     crossing_t = np.full(crossing_slots(resolved), np.nan)

@@ -11,6 +11,7 @@ from fibrerun.kernels.geometry import bond_frames
 from fibrerun.kernels.layout import U, V, W, X, Y
 from fibrerun.kernels.noslip import noslip_residual
 from fibrerun.physics import Jeffery, chain_axis_ratio
+from fibrerun.physics.effects import IMPLICIT
 from fibrerun.simulation import Stepper
 
 from ..conftest import SCENES, TRIAL_1B, merged
@@ -138,11 +139,46 @@ def test_adaptive_steps_meet_their_tolerance():
     assert steps[0] < steps[1] < steps[2]
 
 
-def test_adaptive_needs_li_euler_and_no_dt():
+def test_adaptive_li_bdf2_is_second_order_in_its_mean_step():
+    """Variable-step BDF2 under step doubling: the period's error falls as the mean step
+    squared (it would fall as the step alone were the weights of a changed step wrong)."""
+    reference = run_scene(load_scene(scene(n=20, k_el=1e5, re_p=0.15, dt=0.0005))).summary["TG"]
+    errors, steps = [], []
+    for tol in (1e-6, 1e-7):
+        s = run_scene(load_scene(scene(n=20, k_el=1e5, re_p=0.15, dt=None, integrator=adaptive("li-bdf2", tol))))
+        assert s.summary["status"] == "ok" and s.summary["steps_rejected"] < 0.1 * s.summary["steps"]
+        errors.append(abs(s.summary["TG"] / reference - 1.0))
+        steps.append(s.summary["dt_mean"])
+    order = np.log(errors[0] / errors[1]) / np.log(steps[0] / steps[1])
+    assert 1.7 < order < 2.8 and errors[1] < 3e-5, (errors, steps)
+
+
+def test_adaptive_li_bdf2_keeps_an_inextensible_chain_and_its_class():
+    """The constraint's drift correction is in the velocities; one step against two halves
+    sees it in both, so the steps stay as long as li-euler's (an estimate against the
+    predictor saw only the correction and shrank the steps to nothing)."""
+    base = {
+        "fibre": {"elements": 40, "mu_bar": 3e4, "Re_p": 0.01},
+        "start": {"anchor": "centred", "shape": "arc", "curvature": 1e-4},
+        "effects": ["drag", "inextensible", "bending", "no_slip"],
+        "stop": {"angle_deg": 360.0},
+    }
+    euler, bdf2 = (run_scene(load_scene({**base, "integrator": adaptive(k, 1e-4)})).summary for k in IMPLICIT)
+    assert bdf2["orbit_class"] == euler["orbit_class"] == "III compact loop"
+    assert bdf2["steps"] < 1.2 * euler["steps"] and bdf2["t360"] == pytest.approx(euler["t360"], rel=2e-3)
+
+
+def adaptive(scheme, tol):
+    return {"scheme": scheme, "adaptive": {"tol": tol}}
+
+
+def test_adaptive_needs_an_implicit_scheme_the_plane_for_li_bdf2_and_no_dt():
     from fibrerun import SceneError
 
-    with pytest.raises(SceneError, match="implemented for li-euler"):
-        load_scene(scene(integrator={"scheme": "li-bdf2", "adaptive": {"tol": 1e-6}}))
+    with pytest.raises(SceneError, match="implemented for li-euler and li-bdf2"):
+        load_scene(scene(integrator={"scheme": "thesis", "adaptive": {"tol": 1e-6}}))
+    with pytest.raises(SceneError, match="adaptive li-bdf2 runs in the x-y plane"):
+        load_scene(scene(integrator=adaptive("li-bdf2", 1e-6), space="3d"))
     with pytest.raises(SceneError, match="one of them"):
         load_scene(scene(integrator={"scheme": "li-euler", "dt": 0.01, "adaptive": {"tol": 1e-6}}))
 
