@@ -16,8 +16,8 @@ existing cluster.
   ``batch_cost`` are grouped so that each task outlasts the scheduler's overhead; groups are
   split while there are fewer tasks than workers; tasks go longest first (estimated
   element-steps).
-- Tasks go out through a bounded window; each job's row is written as it arrives,
-  atomically, by the client alone, so a crash or Ctrl-C loses at most the jobs in flight.
+- Tasks go out through a bounded window; a task's rows are written as it arrives, in one
+  file, atomically, by the client alone, so a crash or Ctrl-C loses at most the jobs in flight.
 - A job that diverges is a result (``diverged``); one that raises is ``failed``; neither
   stops the campaign. A task whose worker dies is rescheduled by dask.
 """

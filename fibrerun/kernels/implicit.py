@@ -134,9 +134,10 @@ def make_plane_step(bdf2: bool, effects, linear_flow: bool, oscillating: bool, e
         g = flow_now(c, t_new, oscillating)
         hh = 2.0 * h / 3.0 if second_order else h
         gamma = 1.5 if second_order else 1.0
-        now = (1.0 + ratio) ** 2 / (1.0 + 2.0 * ratio)  # variable-step weights of r_n and r_n-1
-        before = ratio * ratio / (1.0 + 2.0 * ratio)
+        now = before = 0.0  # the variable-step weights of r_n and r_n-1
         if variable and second_order:
+            now = (1.0 + ratio) ** 2 / (1.0 + 2.0 * ratio)
+            before = ratio * ratio / (1.0 + 2.0 * ratio)
             hh = h * (1.0 + ratio) / (1.0 + 2.0 * ratio)
             gamma = (1.0 + 2.0 * ratio) / (1.0 + ratio)
         mt = gamma * c.c_tr / h if inertia else 0.0

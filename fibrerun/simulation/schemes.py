@@ -251,7 +251,7 @@ class ThesisLanes(NamedTuple):
         return self.fibre(self.state[[X, Y, THETA]], b)
 
     def outcome(self, b: int, resolved: ResolvedScene) -> KernelOutcome:
-        return _lane_outcome(self, b, resolved, self.fibre(self.state, b))
+        return _lane_outcome(self, self.status, b, resolved, self.fibre(self.state, b), self.time(b))
 
     def alone(self, b: int) -> ThesisLanes:
         """Fibre b's arguments for the one-fibre kernel, a copy that goes on where it is."""
@@ -273,18 +273,19 @@ class ThesisLanes(NamedTuple):
         )
 
 
-def _lane_outcome(lanes: ThesisLanes | ImplicitLanes, b: int, resolved: ResolvedScene, state) -> KernelOutcome:
-    """Fibre b's outcome from a batch's per-fibre rows, its ``state`` (6, N) as the batch keeps it."""
+def _lane_outcome(rows, status: np.ndarray, b: int, resolved: ResolvedScene, state, t: float) -> KernelOutcome:
+    """Fibre b's outcome from a batch's per-fibre ``rows`` (``counters``, ``crossing_t``, ...,
+    first axis B), its ``state`` (6, N) as the batch keeps it, and the time it reached."""
     slots = crossing_slots(resolved)
     return KernelOutcome(
-        int(lanes.status[b]),
+        int(status[b]),
         state,
-        lanes.counters[b],
-        lanes.crossing_t[b, :slots],
-        lanes.crossing_defl[b, :slots],
-        lanes.extremes[b],
-        lanes.failure[b],
-        lanes.time(b),
+        rows.counters[b],
+        rows.crossing_t[b, :slots],
+        rows.crossing_defl[b, :slots],
+        rows.extremes[b],
+        rows.failure[b],
+        t,
     )
 
 
@@ -444,59 +445,38 @@ class FibreLanes(NamedTuple):
 
 class ImplicitLanes(NamedTuple):
     """The batched implicit kernel's arguments but ``n_steps`` (``make_implicit_lanes_advance``):
-    B fibres' ``FibreArrays`` stacked on a first axis, their constants as a tuple, one
-    lane-minor system, the statuses."""
+    B fibres' ``FibreArrays`` with each array stacked on a first axis, the constants a tuple
+    of B and the system one lane-minor band; then the statuses."""
 
-    state: np.ndarray
-    history: np.ndarray
-    ks: np.ndarray
-    kb: np.ndarray
-    alpha: np.ndarray
-    npi: np.ndarray
-    work: np.ndarray
-    system: np.ndarray
-    consts: tuple[StepConstants, ...]
-    orient: np.ndarray
-    counters: np.ndarray
-    crossing_t: np.ndarray
-    crossing_defl: np.ndarray
-    extremes: np.ndarray
-    failure: np.ndarray
+    fibres: FibreArrays
     status: np.ndarray
 
     def steps(self, b: int) -> int:
-        return int(self.counters[b, STEPS])
+        return int(self.fibres.counters[b, STEPS])
 
     def quarters(self, b: int) -> int:
-        return int(self.counters[b, QUARTERS])
+        return int(self.fibres.counters[b, QUARTERS])
+
+    @property
+    def consts(self) -> tuple[StepConstants, ...]:
+        """The fibres' constants (the stacked ``FibreArrays.consts``)."""
+        return self.fibres.consts  # type: ignore[return-value]
 
     def time(self, b: int) -> float:
         return self.steps(b) * self.consts[b].dt
 
     def positions(self, b: int) -> np.ndarray:
-        return self.state[b, list(PLANE_FRAME_ROWS)].copy()
+        return self.fibres.state[b, list(PLANE_FRAME_ROWS)].copy()
 
     def outcome(self, b: int, resolved: ResolvedScene) -> KernelOutcome:
-        return _lane_outcome(self, b, resolved, self.state[b])
+        return _lane_outcome(self.fibres, self.status, b, resolved, self.fibres.state[b], self.time(b))
 
     def alone(self, b: int) -> FibreLanes:
         """Fibre b's arguments for the one-fibre kernel, a copy that goes on where it is."""
-        one = FibreArrays(
-            self.state[b].copy(),
-            self.history[b].copy(),
-            self.ks[b].copy(),
-            self.kb[b].copy(),
-            self.alpha[b].copy(),
-            self.npi[b].copy(),
-            self.work[b].copy(),
-            np.zeros(self.system.size // self.status.size),
-            self.consts[b],
-            self.orient[b].copy(),
-            self.counters[b].copy(),
-            self.crossing_t[b].copy(),
-            self.crossing_defl[b].copy(),
-            self.extremes[b].copy(),
-            self.failure[b].copy(),
+        own = {"consts": self.consts[b], "system": np.zeros(self.fibres.system.size // self.status.size)}
+        columns: list[Any] = list(self.fibres)
+        one = FibreArrays._make(
+            own[name] if name in own else column[b].copy() for name, column in zip(FibreArrays._fields, columns)
         )
         return FibreLanes(one, self.status[b : b + 1].copy(), False)
 
@@ -585,33 +565,23 @@ class ImplicitScheme(_OneFibreScheme):
         fibres = singles + [singles[0]] * (lanes - len(singles))
         slots = max(a.crossing_t.size for a in fibres)
 
-        def padded(array):
-            return np.concatenate([array, np.full(slots - array.size, np.nan)])
+        def stacked(name: str, column: tuple) -> Any:
+            if name == "consts":
+                return column
+            if name == "system":
+                return np.zeros(self.system(resolveds[0]).size * lanes)
+            if name in ("crossing_t", "crossing_defl"):
+                column = tuple(np.concatenate([a, np.full(slots - a.size, np.nan)]) for a in column)
+            return np.stack(column)
 
         status = np.zeros(lanes, dtype=np.int64)
         status[len(singles) :] = STOPPED
-        return ImplicitLanes(
-            np.stack([a.state for a in fibres]),
-            np.stack([a.history for a in fibres]),
-            np.stack([a.ks for a in fibres]),
-            np.stack([a.kb for a in fibres]),
-            np.stack([a.alpha for a in fibres]),
-            np.stack([a.npi for a in fibres]),
-            np.stack([a.work for a in fibres]),
-            np.zeros(self.system(resolveds[0]).size * lanes),
-            tuple(a.consts for a in fibres),
-            np.stack([a.orient for a in fibres]),
-            np.stack([a.counters for a in fibres]),
-            np.stack([padded(a.crossing_t) for a in fibres]),
-            np.stack([padded(a.crossing_defl) for a in fibres]),
-            np.stack([a.extremes for a in fibres]),
-            np.stack([a.failure for a in fibres]),
-            status,
-        )
+        columns = zip(FibreArrays._fields, zip(*fibres))
+        return ImplicitLanes(FibreArrays._make(stacked(name, column) for name, column in columns), status)
 
     def advance(self, kernel, lanes: FibreLanes | ImplicitLanes, n_steps: int, t_stop: float) -> None:  # type: ignore[override]
         if isinstance(lanes, ImplicitLanes):
-            kernel(*lanes, n_steps)
+            kernel(*lanes.fibres, lanes.status, n_steps)
         else:
             super().advance(kernel, lanes, n_steps, t_stop)
 
