@@ -9,7 +9,8 @@ callers):
   drops the zero-divisor branch that otherwise blocks vectorisation (the stability
   guards catch non-finite values instead);
 - no ``fastmath``: the physics keeps IEEE semantics, so a scene gives the same numbers
-  bit for bit, and NaN checks work.
+  bit for bit, and NaN checks work. One exception, ``fused_kernel``: fused multiply-adds
+  only, where a test shows them harmless.
 
 Numba keys a cached function on the timestamp of its own source file only, so an edit in
 a kernel that another kernel inlines would leave a stale cache behind. fibrerun therefore
@@ -83,6 +84,19 @@ def _fixed_identity(dispatcher):
 def kernel(fn):
     """Compile ``fn`` as a fibrerun kernel (nopython, cached, numpy error model)."""
     return _fixed_identity(njit(**JIT_OPTIONS)(fn))
+
+
+FUSED_OPTIONS = {**JIT_OPTIONS, "fastmath": {"contract"}}
+"""``JIT_OPTIONS`` with LLVM's ``contract`` flag, and no other of fastmath's: ``a * b + c`` may
+compile to one fused multiply-add, rounded once instead of twice."""
+
+
+def fused_kernel(fn):
+    """A kernel whose products and sums may fuse (``FUSED_OPTIONS``). Its numbers differ from
+    the unfused kernel's in the last bits, and are the same from run to run on one machine
+    (x86-64 CPUs have had FMA since 2013). IEEE semantics otherwise: no reassociation, NaN
+    and inf kept. Used where a test shows it harmless (the 3-D thesis step)."""
+    return _fixed_identity(njit(**FUSED_OPTIONS)(fn))
 
 
 def inlined_kernel(fn):

@@ -25,9 +25,10 @@ import math
 
 from fibrerun._jit import inlined_kernel
 
-SERIES_ANGLE_TAN_SQUARED = 1.0e-2
-"""Below this tan^2 of a bending angle, ``angle / sin(angle)`` comes from the series of
-atan(x) / x to x^16 (the next term is below 6e-20 relative); above it, from atan2."""
+SERIES_SIN_SQUARED = 1.0e-2
+"""Below this sin^2 of a bending angle (below 90 degrees), ``angle / sin(angle)`` comes from
+the series of asin(s) / s to s^16 (the next term is below 1e-20 relative); above it, from
+atan2."""
 
 
 @inlined_kernel
@@ -39,23 +40,20 @@ def _cross_dot(lx, ly, lz, rx, ry, rz):
 def bent_within_series(lx, ly, lz, rx, ry, rz):
     """Whether a bond's bending angle is small enough for ``bending_torque_series``."""
     cx, cy, cz, co = _cross_dot(lx, ly, lz, rx, ry, rz)
-    return co > 0.0 and cx * cx + cy * cy + cz * cz < SERIES_ANGLE_TAN_SQUARED * co * co
+    return co > 0.0 and cx * cx + cy * cy + cz * cz < SERIES_SIN_SQUARED
 
 
 @inlined_kernel
 def bending_torque_series(kb, lx, ly, lz, rx, ry, rz):
-    """``bending_torque_3d`` of a bond ``bent_within_series``, without a branch (a loop of them
-    vectorises): angle / sin(angle) from the series of atan(x) / x, x = tan(angle), to x^16."""
-    cx, cy, cz, co = _cross_dot(lx, ly, lz, rx, ry, rz)
-    x2 = (cx * cx + cy * cy + cz * cz) / (co * co)
-    series = 1.0 / 15.0 - x2 * (1.0 / 17.0)
-    series = 1.0 / 13.0 - x2 * series
-    series = 1.0 / 11.0 - x2 * series
-    series = 1.0 / 9.0 - x2 * series
-    series = 1.0 / 7.0 - x2 * series
-    series = 1.0 / 5.0 - x2 * series
-    series = 1.0 / 3.0 - x2 * series
-    f = kb * (1.0 - x2 * series) / co
+    """``bending_torque_3d`` of a bond ``bent_within_series``, without a branch or a division
+    (a loop of them vectorises): angle / sin(angle) = asin(s) / s, s = |l x r|, from its series
+    in s^2 to s^16, coefficients (2k)! / (4^k (k!)^2 (2k + 1))."""
+    cx, cy, cz, _ = _cross_dot(lx, ly, lz, rx, ry, rz)
+    s2 = cx * cx + cy * cy + cz * cz
+    series = 231.0 / 13312.0 + s2 * (143.0 / 10240.0 + s2 * (6435.0 / 557056.0))
+    series = 35.0 / 1152.0 + s2 * (63.0 / 2816.0 + s2 * series)
+    series = 3.0 / 40.0 + s2 * (5.0 / 112.0 + s2 * series)
+    f = kb * (1.0 + s2 * (1.0 / 6.0 + s2 * series))
     return f * cx, f * cy, f * cz
 
 

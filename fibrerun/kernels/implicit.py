@@ -64,12 +64,18 @@ from fibrerun.kernels.layout import (
     ORIENT_H_LAST,
     ORIENT_T,
     PZ,
+    QUARTERS,
     QW,
     QZ,
     REJECTED,
     STEPS,
+    VX,
+    VY,
+    VZ,
+    WY,
+    WZ,
 )
-from fibrerun.kernels.stepping import DIVERGED, RUNNING, after_step, after_step_3d, flow_now
+from fibrerun.kernels.stepping import DIVERGED, RUNNING, after_step, count_quiet_step, flow_now, quiet_step
 
 SINGULAR = 3.0  # failure quantity: the linear system could not be solved
 
@@ -387,9 +393,17 @@ def make_implicit_advance(
             return True
 
         def after(t, h):
-            """``after_step`` of the step that ended at t, in the plane or in 3-D."""
+            """``after_step`` of the step that ended at t, in the plane or in 3-D (its rows:
+            the z rows, one quaternion row for the angle)."""
+            ex, ey = x[n - 1] - x[0], y[n - 1] - y[0]
+            if quiet_step(ex, ey, counters[STEPS], counters[QUARTERS], c):
+                count_quiet_step(ex, ey, orient, counters)
+                return RUNNING
             if space3d:
-                return after_step_3d(state, t, h, c, orient, counters, crossing_t, crossing_defl, extremes, failure)
+                return after_step(
+                    x, y, state[QW], state[VX], state[VY], state[WZ], t, h, c, orient, counters, crossing_t,
+                    crossing_defl, extremes, failure, state[PZ], state[VZ], state[WY],
+                )  # fmt: skip
             return after_step(
                 x, y, theta, u, v, w, t, h, c, orient, counters, crossing_t, crossing_defl, extremes, failure
             )

@@ -36,6 +36,19 @@ def unwrapped_orientation(ex, ey, quarters):
 
 
 @inlined_kernel
+def quarter_passed(ex, ey, q):
+    """+1 when the vector (ex, ey), q quarter turns on, has reached the boundary at
+    phi = 90 (q + 1) degrees; -1 when it is back behind the one at 90 q; else 0."""
+    bx, by = boundary_direction(q + 1)
+    if bx * ey - by * ex <= 0.0 and bx * ex + by * ey > 0.0:
+        return 1
+    bx, by = boundary_direction(q)
+    if bx * ey - by * ex > 0.0 and bx * ex + by * ey > 0.0:
+        return -1
+    return 0
+
+
+@inlined_kernel
 def track_quarters(ex, ey, t, dt, orient, counters, crossing_t):
     """Update the quarter count for the new end-to-end vector (ex, ey) at time t.
 
@@ -46,19 +59,18 @@ def track_quarters(ex, ey, t, dt, orient, counters, crossing_t):
     """
     q = counters[1]
     first = 0
-    bx, by = boundary_direction(q + 1)
-    s_now = bx * ey - by * ex
-    if s_now <= 0.0 and bx * ex + by * ey > 0.0:
+    passed = quarter_passed(ex, ey, q)
+    if passed > 0:
+        bx, by = boundary_direction(q + 1)
+        s_now = bx * ey - by * ex
         s_prev = bx * orient[1] - by * orient[0]
         frac = s_prev / (s_prev - s_now) if s_prev > s_now else 1.0
         q += 1
         if 1 <= q <= crossing_t.size and math.isnan(crossing_t[q - 1]):
             crossing_t[q - 1] = t - dt + frac * dt
             first = q
-    else:
-        bx, by = boundary_direction(q)
-        if bx * ey - by * ex > 0.0 and bx * ex + by * ey > 0.0:
-            q -= 1
+    elif passed < 0:
+        q -= 1
     counters[1] = q
     orient[0] = ex
     orient[1] = ey

@@ -24,8 +24,8 @@ import math
 
 from fibrerun._jit import kernel
 from fibrerun.kernels.bonds import fluid_at
-from fibrerun.kernels.layout import PHI, RATE, STEPS, UC, VC, XC, YC
-from fibrerun.kernels.stepping import RUNNING, after_step, flow_now
+from fibrerun.kernels.layout import PHI, QUARTERS, RATE, STEPS, UC, VC, XC, YC
+from fibrerun.kernels.stepping import RUNNING, after_step, count_quiet_step, flow_now, quiet_step
 
 
 @kernel
@@ -140,6 +140,10 @@ def make_rigid_advance(inertia: bool, linear_flow: bool, oscillating: bool):
                 body_rates(b, k1, s_sum, n, c.c_tr, c.c_rot, c.drag_t, c.drag_r, inertia, linear_flow, g)
                 b[RATE] = k1[PHI]
             place_elements(b, x, y, theta, u, v, w, phi0, inertia, linear_flow, g)
+            ex, ey = x[n - 1] - x[0], y[n - 1] - y[0]
+            if quiet_step(ex, ey, counters[STEPS], counters[QUARTERS], c):
+                count_quiet_step(ex, ey, orient, counters)
+                continue
             code = after_step(
                 x,
                 y,

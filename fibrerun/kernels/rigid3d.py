@@ -40,6 +40,7 @@ from fibrerun.kernels.layout import (
     PX,
     PY,
     PZ,
+    QUARTERS,
     QW,
     QX,
     QY,
@@ -53,7 +54,7 @@ from fibrerun.kernels.layout import (
     WZ,
 )
 from fibrerun.kernels.rotation import quaternion_from_axis
-from fibrerun.kernels.stepping import RUNNING, after_step_3d, flow_now_3d
+from fibrerun.kernels.stepping import RUNNING, after_step, count_quiet_step, flow_now_3d, quiet_step
 
 
 @kernel
@@ -158,6 +159,8 @@ def make_rigid3d_advance(inertia: bool, oscillating: bool):
         b = history[0, :N_BODY_3D]
         k1, k2, k3, k4 = work[0, :N_BODY_3D], work[1, :N_BODY_3D], work[2, :N_BODY_3D], work[3, :N_BODY_3D]
         tmp = work[4, :N_BODY_3D]
+        x, y, z, qw = state[PX], state[PY], state[PZ], state[QW]
+        u, v, vz, wy, wz = state[VX], state[VY], state[VZ], state[WY], state[WZ]
         h = c.dt
         for _ in range(n_steps):
             t0 = counters[STEPS] * h
@@ -178,9 +181,14 @@ def make_rigid3d_advance(inertia: bool, oscillating: bool):
                 b[j] += h / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j])
             settle_body(b, s_sum, n, c.drag_t, c.drag_r, inertia, g)
             place_elements_3d(b, state, g)
-            code = after_step_3d(
-                state, (counters[STEPS] + 1) * h, h, c, orient, counters, crossing_t, crossing_defl, extremes, failure
-            )
+            ex, ey = x[n - 1] - x[0], y[n - 1] - y[0]
+            if quiet_step(ex, ey, counters[STEPS], counters[QUARTERS], c):
+                count_quiet_step(ex, ey, orient, counters)
+                continue
+            code = after_step(
+                x, y, qw, u, v, wz, (counters[STEPS] + 1) * h, h, c, orient, counters, crossing_t, crossing_defl,
+                extremes, failure, z, vz, wy,
+            )  # fmt: skip
             if code != RUNNING:
                 return code
         return RUNNING

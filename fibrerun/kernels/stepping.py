@@ -11,8 +11,7 @@ from typing import NamedTuple
 from fibrerun._jit import inlined_kernel
 from fibrerun.kernels.geometry import chord_deflection
 from fibrerun.kernels.guard import check_and_record
-from fibrerun.kernels.layout import PX, PY, PZ, QW, VX, VY, VZ, WY, WZ
-from fibrerun.kernels.orientation import track_quarters, unwrapped_orientation
+from fibrerun.kernels.orientation import quarter_passed, track_quarters, unwrapped_orientation
 
 # Return codes of an advance kernel.
 RUNNING = 0
@@ -91,6 +90,28 @@ def flow_now_3d(c, t, oscillating):
 
 
 @inlined_kernel
+def quiet_step(ex, ey, steps, quarters, c):
+    """Whether the step that brings the end-to-end vector to (ex, ey), after ``steps`` steps
+    and ``quarters`` quarter turns, leaves ``after_step`` nothing to do but count it
+    (``count_quiet_step``): it passes no quarter boundary either way, the stop's quarter is
+    not reached and no guard check is due.
+
+    A kernel calls ``after_step`` only when this is False. ``after_step`` takes 15 arrays, and
+    for each array an inlined call takes, Numba counts a reference up and down unless the
+    body is simple enough to prove the pair useless: about 200 ns a step, as much as stepping
+    a 3-D chain of 10 elements. This takes scalars only."""
+    return quarter_passed(ex, ey, quarters) == 0 and quarters < c.stop_quarters and (steps + 1) % c.monitor_every != 0
+
+
+@inlined_kernel
+def count_quiet_step(ex, ey, orient, counters):
+    """``after_step`` of a ``quiet_step``: one step more, and the vector kept for the next."""
+    counters[0] += 1
+    orient[0] = ex
+    orient[1] = ey
+
+
+@inlined_kernel
 def after_step(
     x,
     y,
@@ -158,13 +179,3 @@ def after_step(
         if bad:
             return DIVERGED
     return RUNNING
-
-
-@inlined_kernel
-def after_step_3d(state, t, h, c, orient, counters, crossing_t, crossing_defl, extremes, failure):
-    """``after_step`` of a 3-D chain's state (N_SPACE, N): the rows the crossings and the guard
-    read (a quaternion row stands for the orientation, checked only for finite values)."""
-    return after_step(
-        state[PX], state[PY], state[QW], state[VX], state[VY], state[WZ], t, h, c, orient, counters,
-        crossing_t, crossing_defl, extremes, failure, state[PZ], state[VZ], state[WY],
-    )  # fmt: skip

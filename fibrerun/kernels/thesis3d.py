@@ -26,7 +26,7 @@ import math
 
 import numpy as np
 
-from fibrerun._jit import inlined_kernel, kernel
+from fibrerun._jit import fused_kernel, inlined_kernel
 from fibrerun.kernels.bonds import element_drag, fluid_at_3d, spring_force
 from fibrerun.kernels.bonds3d import (
     bending_torque_3d,
@@ -37,9 +37,6 @@ from fibrerun.kernels.bonds3d import (
     tangent_basis,
 )
 from fibrerun.kernels.layout import (
-    B_E11,
-    B_E12,
-    B_E22,
     B_FX,
     B_FY,
     B_FZ,
@@ -79,6 +76,7 @@ from fibrerun.kernels.layout import (
     PX,
     PY,
     PZ,
+    QUARTERS,
     QW,
     QX,
     QY,
@@ -92,94 +90,172 @@ from fibrerun.kernels.layout import (
     WZ,
 )
 from fibrerun.kernels.rotation import SERIES_HALF_ANGLE_SQUARED, element_axis, half_turn, half_turn_libm, turned
-from fibrerun.kernels.stepping import RUNNING, after_step_3d, flow_now_3d
+from fibrerun.kernels.stepping import RUNNING, after_step, count_quiet_step, flow_now_3d, quiet_step
+
+# the reduced system's rows in the scratch: its diagonal D (then the inverted pivots E),
+# coupling C to the row before, and right-hand side y (then the solution)
+RD11, RD12, RD22, RC11, RC12, RC21, RC22, RY1, RY2 = range(9)
+N_REDUCED = 9
 
 
 @inlined_kernel
-def _reduction(a11, a12, a21, a22, e11, e12, e22, r1, r2):
-    """What eliminating a neighbour takes from a row: with A the coupling to it and E its
-    inverted pivot (symmetric), ``A E A^T`` (symmetric: c11, c12, c22) and ``A E r``."""
-    g11 = a11 * e11 + a12 * e12
-    g12 = a11 * e12 + a12 * e22
-    g21 = a21 * e11 + a22 * e12
-    g22 = a21 * e12 + a22 * e22
+def reduced_shape(elements):
+    """The shape of ``solve_contacts``'s scratch for a chain of ``elements``, m = N - 1
+    contacts, by contact (entries 0 and m + 1 stay zero)."""
+    return N_REDUCED, elements + 1
+
+
+@inlined_kernel
+def _reduced_row(a11, a12, a21, a22, b11, b12, b21, b22, f11, f12, f21, f22, q1, q2, s1, s2, t1, t2, d, inv_d):
+    """Odd contact k's row once its even neighbours are eliminated, from L_k = a, L_k+1 = b,
+    L_k-1 = f and R_k-1 = q, R_k = s, R_k+1 = t: the diagonal
+    ``D = d I - (L_k L_k^T + L_k+1^T L_k+1) / d`` (symmetric), the coupling
+    ``C = -L_k L_k-1 / d`` to odd contact k - 2 and ``R_k - (L_k R_k-1 + L_k+1^T R_k+1) / d``."""
     return (
-        g11 * a11 + g12 * a12,
-        g11 * a21 + g12 * a22,
-        g21 * a21 + g22 * a22,
-        g11 * r1 + g12 * r2,
-        g21 * r1 + g22 * r2,
+        d - (a11 * a11 + a12 * a12 + b11 * b11 + b21 * b21) * inv_d,
+        -(a11 * a21 + a12 * a22 + b11 * b12 + b21 * b22) * inv_d,
+        d - (a21 * a21 + a22 * a22 + b12 * b12 + b22 * b22) * inv_d,
+        -(a11 * f11 + a12 * f21) * inv_d,
+        -(a11 * f12 + a12 * f22) * inv_d,
+        -(a21 * f11 + a22 * f21) * inv_d,
+        -(a21 * f12 + a22 * f22) * inv_d,
+        s1 - (a11 * q1 + a12 * q2 + b11 * t1 + b21 * t2) * inv_d,
+        s2 - (a21 * q1 + a22 * q2 + b12 * t1 + b22 * t2) * inv_d,
     )
 
 
 @inlined_kernel
-def _inverse(p11, p12, p22):
-    """The inverse of a symmetric 2 x 2 block."""
-    inv = 1.0 / (p11 * p22 - p12 * p12)
-    return p22 * inv, -p12 * inv, p11 * inv
+def _eliminated(d11, d12, d22, y1, y2, c11, c12, c21, c22, p11, p12, p22, inv, e11, e12, e22, z1, z2):
+    """Row (D, y) with its neighbour eliminated: that row's pivot P, 1 / det(P), E = P^-1 and
+    its y = z, coupled by C: ``(D - C adj(P) C^T / det(P), y - C E z)``, and the new pivot's
+    1 / det and inverse. The pivot waits on one division, not on an inverse and two block
+    products after it."""
+    g11 = c11 * p22 - c12 * p12
+    g12 = c12 * p11 - c11 * p12
+    g21 = c21 * p22 - c22 * p12
+    g22 = c22 * p11 - c21 * p12
+    n11 = d11 - (g11 * c11 + g12 * c12) * inv
+    n12 = d12 - (g11 * c21 + g12 * c22) * inv
+    n22 = d22 - (g21 * c21 + g22 * c22) * inv
+    w1 = e11 * z1 + e12 * z2
+    w2 = e12 * z1 + e22 * z2
+    new_inv = 1.0 / (n11 * n22 - n12 * n12)
+    return (
+        n11, n12, n22, new_inv, n22 * new_inv, -n12 * new_inv, n11 * new_inv,
+        y1 - (c11 * w1 + c12 * w2), y2 - (c21 * w1 + c22 * w2),
+    )  # fmt: skip
 
 
-@kernel
-def solve_contacts(work, m, d):
-    """Solve the no-slip system of m contacts (rows 1 .. m of the work rows): diagonal blocks
-    ``d I``, coupling blocks L_k (contact k to k-1, k >= 2) and right-hand sides R; the
-    impulses overwrite R.
+@inlined_kernel
+def solve_contacts(work, reduced, m, d):
+    """Solve the no-slip system of m contacts (entries 1 .. m of the work rows): diagonal
+    blocks ``d I``, coupling blocks L_k (B_L11 .. B_L22; contact k to k-1, k >= 2; zero at
+    entries 0, 1 and m + 1) and right-hand sides R (B_R1, B_R2; zero at 0 and m + 1); the
+    impulses overwrite R. ``reduced`` is scratch, ``reduced_shape(m + 1)``.
 
-    Twisted block elimination, as the planar solver (``fibrerun.kernels.tridiagonal``): rows
-    above the middle row p eliminated downwards and rows below it upwards, in one loop, then p
-    solved and the solution substituted outwards both ways, two independent recurrences of
-    half the length. No pivoting: the system is block diagonally dominant (|d| = 2/C_tr +
-    2/C_rot, each coupling block's norm at most 1/C_tr + 1/C_rot). Pivots are kept inverted
-    (symmetric, three numbers) in the E rows."""
-    l11, l12, l21, l22 = work[B_L11], work[B_L12], work[B_L21], work[B_L22]
-    r1, r2, e11, e12, e22 = work[B_R1], work[B_R2], work[B_E11], work[B_E12], work[B_E22]
-    p = (m + 1) // 2
-    for k in (1, m):
-        e11[k], e12[k], e22[k] = 1.0 / d, 0.0, 1.0 / d
-    for j in range(2, m):
-        k = j
-        if k < p:  # downwards: coupled to k - 1 by L_k
-            c11, c12, c22, a, b = _reduction(
-                l11[k], l12[k], l21[k], l22[k], e11[k - 1], e12[k - 1], e22[k - 1], r1[k - 1], r2[k - 1]
+    One step of odd-even reduction, then twisted block elimination:
+
+    1. The even contacts' rows give ``f_j = (R_j - L_j f_j-1 - L_j+1^T f_j+1) / d`` (their
+       diagonal is d I). Put into the odd contacts' rows they leave a block-tridiagonal
+       system half as long (``_reduced_row``), each row independent: the loop vectorises.
+    2. That system by twisted elimination, as the planar solver
+       (``fibrerun.kernels.tridiagonal``): rows above its middle row eliminated downwards,
+       rows below upwards, in one loop; then the middle solved and the solution substituted
+       outwards both ways. The pivots stay in registers; each waits on one division
+       (``_eliminated``).
+    3. The odd contacts' impulses and, from them, the even ones (vectorises).
+
+    The serial part is half as long as the whole system's elimination. No pivoting: the
+    system is block diagonally dominant (|d| = 2/C_tr + 2/C_rot, each coupling block's norm
+    at most 1/C_tr + 1/C_rot), and the reduction keeps it so.
+
+    It takes two arrays and indexes them, making no views: an inlined call counts a
+    reference up and down for each array it takes or makes, unless its body is simple
+    enough to prove the pair useless (``stepping.quiet_step``)."""
+    inv_d = 1.0 / d
+    # every contact's row as if its neighbours were eliminated: twice the arithmetic needed,
+    # in a loop that vectorises (only the odd contacts' are used)
+    for k in range(1, m + 1):
+        (
+            reduced[RD11, k], reduced[RD12, k], reduced[RD22, k],
+            reduced[RC11, k], reduced[RC12, k], reduced[RC21, k], reduced[RC22, k],
+            reduced[RY1, k], reduced[RY2, k],
+        ) = _reduced_row(
+            work[B_L11, k], work[B_L12, k], work[B_L21, k], work[B_L22, k],
+            work[B_L11, k + 1], work[B_L12, k + 1], work[B_L21, k + 1], work[B_L22, k + 1],
+            work[B_L11, k - 1], work[B_L12, k - 1], work[B_L21, k - 1], work[B_L22, k - 1],
+            work[B_R1, k - 1], work[B_R2, k - 1], work[B_R1, k], work[B_R2, k], work[B_R1, k + 1], work[B_R2, k + 1],
+            d, inv_d,
+        )  # fmt: skip
+    h = (m + 1) // 2  # the reduced system's row r is contact 2 r - 1
+    p = (h + 1) // 2
+    # each sweep's last pivot P, 1 / det(P), E and y; before its first row, a pivot I coupled
+    # by C = 0 (contact 1 has no L_1, and row h no row below)
+    dp11, dp12, dp22, dinv, de11, de12, de22, dy1, dy2 = 1.0, 0.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0
+    up11, up12, up22, uinv, ue11, ue12, ue22, uy1, uy2 = 1.0, 0.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0
+    uc11, uc12, uc21, uc22 = 0.0, 0.0, 0.0, 0.0
+    for j in range(1, h - p + 1):
+        k = 2 * j - 1
+        if j < p:  # downwards: coupled to the row before by its C
+            dp11, dp12, dp22, dinv, de11, de12, de22, dy1, dy2 = _eliminated(
+                reduced[RD11, k], reduced[RD12, k], reduced[RD22, k], reduced[RY1, k], reduced[RY2, k],
+                reduced[RC11, k], reduced[RC12, k], reduced[RC21, k], reduced[RC22, k],
+                dp11, dp12, dp22, dinv, de11, de12, de22, dy1, dy2,
+            )  # fmt: skip
+            reduced[RD11, k], reduced[RD12, k], reduced[RD22, k], reduced[RY1, k], reduced[RY2, k] = (
+                de11, de12, de22, dy1, dy2,
+            )  # fmt: skip
+        k = 2 * (h + 1 - j) - 1  # upwards: coupled to the row after by that row's C^T
+        up11, up12, up22, uinv, ue11, ue12, ue22, uy1, uy2 = _eliminated(
+            reduced[RD11, k], reduced[RD12, k], reduced[RD22, k], reduced[RY1, k], reduced[RY2, k],
+            uc11, uc21, uc12, uc22, up11, up12, up22, uinv, ue11, ue12, ue22, uy1, uy2,
+        )  # fmt: skip
+        uc11, uc12, uc21, uc22 = reduced[RC11, k], reduced[RC12, k], reduced[RC21, k], reduced[RC22, k]
+        reduced[RD11, k], reduced[RD12, k], reduced[RD22, k], reduced[RY1, k], reduced[RY2, k] = (
+            ue11, ue12, ue22, uy1, uy2,
+        )  # fmt: skip
+    # the middle row, both neighbours eliminated (either may be the pivot before the first)
+    k = 2 * p - 1
+    q11, q12, q22, _, _, _, _, s1, s2 = _eliminated(
+        reduced[RD11, k], reduced[RD12, k], reduced[RD22, k], reduced[RY1, k], reduced[RY2, k],
+        reduced[RC11, k], reduced[RC12, k], reduced[RC21, k], reduced[RC22, k],
+        dp11, dp12, dp22, dinv, de11, de12, de22, dy1, dy2,
+    )  # fmt: skip
+    _, _, _, _, e11, e12, e22, s1, s2 = _eliminated(
+        q11, q12, q22, s1, s2, uc11, uc21, uc12, uc22, up11, up12, up22, uinv, ue11, ue12, ue22, uy1, uy2
+    )
+    reduced[RY1, k], reduced[RY2, k] = e11 * s1 + e12 * s2, e12 * s1 + e22 * s2
+    for j in range(1, h - p + 1):
+        k = 2 * (p - j) - 1
+        if k >= 1:  # f = E (y - C_after^T f_after)
+            s1 = reduced[RY1, k] - (
+                reduced[RC11, k + 2] * reduced[RY1, k + 2] + reduced[RC21, k + 2] * reduced[RY2, k + 2]
             )
-            e11[k], e12[k], e22[k] = _inverse(d - c11, -c12, d - c22)
-            r1[k] -= a
-            r2[k] -= b
-        k = m + 1 - j
-        if k > p:  # upwards: coupled to k + 1 by L_k+1^T
-            c11, c12, c22, a, b = _reduction(
-                l11[k + 1], l21[k + 1], l12[k + 1], l22[k + 1], e11[k + 1], e12[k + 1], e22[k + 1], r1[k + 1], r2[k + 1]
+            s2 = reduced[RY2, k] - (
+                reduced[RC12, k + 2] * reduced[RY1, k + 2] + reduced[RC22, k + 2] * reduced[RY2, k + 2]
             )
-            e11[k], e12[k], e22[k] = _inverse(d - c11, -c12, d - c22)
-            r1[k] -= a
-            r2[k] -= b
-    # the middle row, both neighbours eliminated
-    q11, q12, q22, s1, s2 = d, 0.0, d, r1[p], r2[p]
-    if p >= 2:
-        c11, c12, c22, a, b = _reduction(
-            l11[p], l12[p], l21[p], l22[p], e11[p - 1], e12[p - 1], e22[p - 1], r1[p - 1], r2[p - 1]
-        )
-        q11, q12, q22, s1, s2 = q11 - c11, q12 - c12, q22 - c22, s1 - a, s2 - b
-    if p + 1 <= m:
-        c11, c12, c22, a, b = _reduction(
-            l11[p + 1], l21[p + 1], l12[p + 1], l22[p + 1], e11[p + 1], e12[p + 1], e22[p + 1], r1[p + 1], r2[p + 1]
-        )
-        q11, q12, q22, s1, s2 = q11 - c11, q12 - c12, q22 - c22, s1 - a, s2 - b
-    f11, f12, f22 = _inverse(q11, q12, q22)
-    r1[p], r2[p] = f11 * s1 + f12 * s2, f12 * s1 + f22 * s2
-    for j in range(1, m):
-        k = p - j
-        if k >= 1:  # f_k = E_k (R_k - L_k+1^T f_k+1)
-            a = r1[k] - (l11[k + 1] * r1[k + 1] + l21[k + 1] * r2[k + 1])
-            b = r2[k] - (l12[k + 1] * r1[k + 1] + l22[k + 1] * r2[k + 1])
-            r1[k] = e11[k] * a + e12[k] * b
-            r2[k] = e12[k] * a + e22[k] * b
-        k = p + j
-        if k <= m:  # f_k = E_k (R_k - L_k f_k-1)
-            a = r1[k] - (l11[k] * r1[k - 1] + l12[k] * r2[k - 1])
-            b = r2[k] - (l21[k] * r1[k - 1] + l22[k] * r2[k - 1])
-            r1[k] = e11[k] * a + e12[k] * b
-            r2[k] = e12[k] * a + e22[k] * b
+            reduced[RY1, k] = reduced[RD11, k] * s1 + reduced[RD12, k] * s2
+            reduced[RY2, k] = reduced[RD12, k] * s1 + reduced[RD22, k] * s2
+        k = 2 * (p + j) - 1  # f = E (y - C f_before)
+        s1 = reduced[RY1, k] - (reduced[RC11, k] * reduced[RY1, k - 2] + reduced[RC12, k] * reduced[RY2, k - 2])
+        s2 = reduced[RY2, k] - (reduced[RC21, k] * reduced[RY1, k - 2] + reduced[RC22, k] * reduced[RY2, k - 2])
+        reduced[RY1, k] = reduced[RD11, k] * s1 + reduced[RD12, k] * s2
+        reduced[RY2, k] = reduced[RD12, k] * s1 + reduced[RD22, k] * s2
+    # the odd contacts' impulses, and the even ones' from theirs (selects: the loop vectorises)
+    for k in range(1, m + 1):
+        odd = k % 2 == 1
+        f1 = (
+            work[B_R1, k]
+            - (work[B_L11, k] * reduced[RY1, k - 1] + work[B_L12, k] * reduced[RY2, k - 1])
+            - (work[B_L11, k + 1] * reduced[RY1, k + 1] + work[B_L21, k + 1] * reduced[RY2, k + 1])
+        ) * inv_d
+        f2 = (
+            work[B_R2, k]
+            - (work[B_L21, k] * reduced[RY1, k - 1] + work[B_L22, k] * reduced[RY2, k - 1])
+            - (work[B_L12, k + 1] * reduced[RY1, k + 1] + work[B_L22, k + 1] * reduced[RY2, k + 1])
+        ) * inv_d
+        work[B_R1, k] = reduced[RY1, k] if odd else f1
+        work[B_R2, k] = reduced[RY2, k] if odd else f2
 
 
 @functools.cache
@@ -187,10 +263,13 @@ def make_thesis3d_advance(effects, oscillating: bool):
     """Compile the 3-D thesis-scheme advance kernel for one combination of ``effects`` (an
     ``EffectFlags``: drag, stretching, bending and no_slip act here) and flow (any linear flow,
     modulated in time if ``oscillating``). Same signature and return codes as
-    ``make_implicit_advance``; the state is (N_SPACE, N) (``fibrerun.kernels.layout``)."""
+    ``make_implicit_advance``; the state is (N_SPACE, N) (``fibrerun.kernels.layout``), and
+    ``system`` the solve's scratch (``reduced_shape``).
+
+    Products and sums may fuse (``fibrerun._jit.fused_kernel``): 10 % faster here, and a
+    test finds the same motion as without, to rounding."""
     drag, stretching, bending, no_slip = effects.drag, effects.stretching, effects.bending, effects.no_slip
 
-    @kernel
     def advance(
         state,
         history,
@@ -224,6 +303,7 @@ def make_thesis3d_advance(effects, oscillating: bool):
         r1, r2 = work[B_R1], work[B_R2]
         jx, jy, jz, mx, my, mz = work[B_JX], work[B_JY], work[B_JZ], work[B_MX], work[B_MY], work[B_MZ]
         dx, dy, dz = work[E_DX], work[E_DY], work[E_DZ]
+        reduced = system.reshape(reduced_shape(n))
         u0, v0, vz0 = work[E_VX0], work[E_VY0], work[E_VZ0]
         wx0, wy0, wz0 = work[E_WX0], work[E_WY0], work[E_WZ0]
         dt = c.dt
@@ -291,7 +371,7 @@ def make_thesis3d_advance(effects, oscillating: bool):
                             t1x[k - 1], t1y[k - 1], t1z[k - 1], t2x[k - 1], t2y[k - 1], t2z[k - 1],
                             c.inv_ctr, c.inv_crot,
                         )  # fmt: skip
-                solve_contacts(work, n - 1, diag)
+                solve_contacts(work, reduced, n - 1, diag)
                 for k in range(1, n):
                     # J = f1 t1 + f2 t2, and n x J = f1 t2 - f2 t1
                     jx[k] = (r1[k] * t1x[k] + r2[k] * t2x[k]) * c.inv_ctr
@@ -325,11 +405,16 @@ def make_thesis3d_advance(effects, oscillating: bool):
                 for i in range(n):
                     cw, sinc = half_turn_libm(0.25 * (wx0[i] * wx0[i] + wy0[i] * wy0[i] + wz0[i] * wz0[i]))
                     qw[i], qx[i], qy[i], qz[i] = turned(qw[i], qx[i], qy[i], qz[i], wx0[i], wy0[i], wz0[i], cw, sinc)
-            code = after_step_3d(
-                state, (counters[STEPS] + 1) * dt, dt, c, orient, counters, crossing_t, crossing_defl, extremes, failure
-            )
+            ex, ey = x[n - 1] - x[0], y[n - 1] - y[0]
+            if quiet_step(ex, ey, counters[STEPS], counters[QUARTERS], c):
+                count_quiet_step(ex, ey, orient, counters)
+                continue
+            code = after_step(
+                x, y, qw, u, v, wz, (counters[STEPS] + 1) * dt, dt, c, orient, counters, crossing_t, crossing_defl,
+                extremes, failure, z, vz, wy,
+            )  # fmt: skip
             if code != RUNNING:
                 return code
         return RUNNING
 
-    return advance
+    return fused_kernel(advance)

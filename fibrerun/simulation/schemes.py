@@ -72,7 +72,7 @@ from fibrerun.kernels.rigid import make_rigid_advance
 from fibrerun.kernels.rigid3d import make_rigid3d_advance
 from fibrerun.kernels.stepping import STOPPED, StepConstants
 from fibrerun.kernels.thesis import make_thesis_advance
-from fibrerun.kernels.thesis3d import make_thesis3d_advance
+from fibrerun.kernels.thesis3d import make_thesis3d_advance, reduced_shape
 from fibrerun.physics.flows import FLOW_KINDS, LINEAR, OSCILLATING, SHEAR
 from fibrerun.scenes.resolve import ResolvedScene
 from fibrerun.simulation.batching import BLOCK_MIN
@@ -639,6 +639,10 @@ class Thesis3DScheme(_OneFibreScheme):
 
     def make(self, key: tuple):
         return make_thesis3d_advance(*key[1:])
+
+    def system(self, resolved: ResolvedScene) -> np.ndarray:
+        """Scratch for the no-slip solve (``thesis3d.solve_contacts``)."""
+        return np.zeros(math.prod(reduced_shape(resolved.elements)))
 
     def describe(self, key: tuple) -> str:
         _, effects, oscillating = key

@@ -12,9 +12,21 @@ from hypothesis import strategies as st
 from numba import njit
 
 from fibrerun.kernels.bonds3d import bending_torque_3d, slip_3d, tangent_basis
-from fibrerun.kernels.layout import B_L11, B_L12, B_L21, B_L22, B_R1, B_R2, N_WORK_3D, PX, PZ, VX, WX
+from fibrerun.kernels.layout import (
+    B_L11,
+    B_L12,
+    B_L21,
+    B_L22,
+    B_R1,
+    B_R2,
+    N_WORK_3D,
+    PX,
+    PZ,
+    VX,
+    WX,
+)
 from fibrerun.kernels.rotation import element_axis, half_turn_libm, quaternion_from_axis, turned
-from fibrerun.kernels.thesis3d import solve_contacts
+from fibrerun.kernels.thesis3d import reduced_shape, solve_contacts
 from fibrerun.scenes.resolve import load_scene
 from fibrerun.simulation.driver import Stepper
 
@@ -92,7 +104,7 @@ def test_a_turn_is_a_rotation_by_the_rotation_vector(axis, spin, angle):
     assert norm == pytest.approx(1.0, abs=1e-14)
 
 
-@pytest.mark.parametrize("m", [1, 2, 3, 4, 9, 40])
+@pytest.mark.parametrize("m", [*range(1, 13), 40, 41])
 def test_block_solve_matches_a_dense_solve(m):
     rng = np.random.default_rng(m)
     work = np.zeros((N_WORK_3D, m + 2))
@@ -107,7 +119,7 @@ def test_block_solve_matches_a_dense_solve(m):
             dense[2 * k - 4 : 2 * k - 2, 2 * k - 2 : 2 * k] = block.T
     rhs = rng.normal(size=2 * m)
     work[B_R1, 1 : m + 1], work[B_R2, 1 : m + 1] = rhs[0::2], rhs[1::2]
-    solve_contacts(work, m, d)
+    solve_contacts(work, np.zeros(reduced_shape(m + 1)), m, d)
     solution = np.linalg.solve(dense, rhs)
     np.testing.assert_allclose(work[B_R1, 1 : m + 1], solution[0::2], rtol=1e-12, atol=1e-14)
     np.testing.assert_allclose(work[B_R2, 1 : m + 1], solution[1::2], rtol=1e-12, atol=1e-14)

@@ -5,15 +5,19 @@ from __future__ import annotations
 
 import math
 
+import numba
 import numpy as np
 import pytest
 
+from fibrerun._jit import JIT_OPTIONS
+from fibrerun.kernels.layout import PZ
+from fibrerun.kernels.stepping import RUNNING
 from fibrerun.observables import Deflection, JefferyOrbit
 from fibrerun.physics import Jeffery, chain_axis_ratio
 from fibrerun.physics.stability import StabilityWarning
 from fibrerun.scenes.resolve import load_scene
 from fibrerun.scenes.yamlio import SceneError
-from fibrerun.simulation.driver import run_scene
+from fibrerun.simulation.driver import Stepper, run_scene
 
 CROSSINGS = ("t90", "t180", "t270", "t360")
 FIBRE = {"elements": 10, "k_el": 2e4, "Re_p": 0.01}
@@ -232,3 +236,27 @@ def test_the_guard_stops_a_3d_run_that_blows_up():
         result = run_scene(load_scene(scene))
     assert result.status == "diverged" and result.instability is not None
     assert result.instability.quantity in ("bond strain", "non-finite state") and 1 <= result.instability.bond <= 9
+
+
+def test_fused_multiply_adds_move_the_3d_thesis_fibre_as_without_them():
+    """The 3-D thesis step compiles with fused multiply-adds (``fibrerun._jit.fused_kernel``):
+    a bent flexible fibre started out of the plane, turning towards the flow, moves as with the
+    same step compiled without them (positions within 1.4e-13 after 40 000 steps), and the two
+    are not the same code (their bits differ)."""
+    scene = load_scene(
+        {
+            "fibre": {"elements": 12, "k_el": 5e3, "Re_p": 0.01},
+            "space": "3d",
+            "start": {"direction": [0.3, 0.9, 0.3], "shape": "arc", "curvature": 0.02},
+            "integrator": {"scheme": "thesis", "dt": 2e-4},
+            "stop": {"t_end": 1e3},
+        }
+    )
+    fused, plain = Stepper(scene), Stepper(scene)
+    plain.kernel = numba.njit(**{**JIT_OPTIONS, "cache": False})(fused.kernel.py_func)
+    for stepper in (fused, plain):
+        assert stepper.advance(40_000) == RUNNING  # t* = 8
+    moved = fused.state[PZ] - fused.state[PZ].mean()
+    assert np.ptp(moved) > 0.5  # out of the plane
+    assert not np.array_equal(fused.state, plain.state)
+    np.testing.assert_allclose(fused.state[: PZ + 1], plain.state[: PZ + 1], rtol=0, atol=1e-9)
