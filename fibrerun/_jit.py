@@ -119,7 +119,9 @@ _COMPILING = threading.RLock()
 
 
 @contextlib.contextmanager
-def hot_loop_vectorisation(width: int = HOT_LOOP_VECTOR_WIDTH, max_full_unroll: int | None = None) -> Iterator[None]:
+def hot_loop_vectorisation(
+    width: int = HOT_LOOP_VECTOR_WIDTH, max_full_unroll: int | None = None, interleave: int | None = None
+) -> Iterator[None]:
     """Compile the kernels first called inside this block with LLVM's loop vectoriser fixed
     at ``width`` doubles a vector, and its overlap checks kept at each loop.
 
@@ -136,6 +138,8 @@ def hot_loop_vectorisation(width: int = HOT_LOOP_VECTOR_WIDTH, max_full_unroll: 
     reads and writes many rows (the 3-D chain's: 20 to 30 arrays) needs more overlap checks
     than LLVM's default cap of 128 pairs and ran scalar; the cap is raised to
     ``MEMORY_CHECKS`` (3-D thesis step at N = 40: 47 -> 36 ns per element-step).
+    ``interleave`` fixes how many vectors an iteration of a vectorised loop takes: LLVM's
+    choice of 4 leaves a loop of 20 elements one vector iteration and a scalar rest.
     Element-wise IEEE arithmetic gives the same bits in vector and scalar form, so results do
     not change (tested). The options are global to LLVM, so they are set only while compiling
     and restored after. With a fixed width LLVM reports every loop it cannot vectorise
@@ -156,6 +160,8 @@ def hot_loop_vectorisation(width: int = HOT_LOOP_VECTOR_WIDTH, max_full_unroll: 
             llvm.set_option("fibrerun", f"-vectorize-memory-check-threshold={MEMORY_CHECKS}")
             if max_full_unroll is not None:
                 llvm.set_option("fibrerun", f"-unroll-full-max-count={max_full_unroll}")
+            if interleave is not None:
+                llvm.set_option("fibrerun", f"-force-vector-interleave={interleave}")
             try:
                 yield
             finally:
@@ -163,6 +169,7 @@ def hot_loop_vectorisation(width: int = HOT_LOOP_VECTOR_WIDTH, max_full_unroll: 
                 llvm.set_option("fibrerun", "-hoist-runtime-checks=true")
                 llvm.set_option("fibrerun", "-vectorize-memory-check-threshold=128")
                 llvm.set_option("fibrerun", f"-unroll-full-max-count={_NO_UNROLL_LIMIT}")
+                llvm.set_option("fibrerun", "-force-vector-interleave=0")
                 if saved is not None:
                     sys.stderr.flush()
                     os.dup2(saved, 2)

@@ -22,10 +22,9 @@ def band_add(ab, kl, i, j, value):
     ab[i, uint64(j + kl - i)] += value
 
 
-@kernel
-def solve_banded(ab, rhs, kl, ku):
-    """Solve A x = rhs in place (``rhs`` becomes x; ``ab`` is destroyed). Returns False if
-    A is singular to working precision. ``ab`` is best C-contiguous (rows of the band)."""
+@inlined_kernel
+def _banded_lu(ab, rhs, kl, ku):
+    """``solve_banded``'s elimination and substitution."""
     n = rhs.size
     reach = kl + ku  # furthest column a pivot row can hold after swaps
     for k in range(n):
@@ -155,3 +154,18 @@ def solve_banded_lanes(ab, rhs, kl, ku, solved):
                 factor[lane] -= ab[k, col, lane] * rhs[j, lane]
         for lane in range(lanes):
             rhs[k, lane] = factor[lane] / ab[k, kl, lane]
+
+
+@kernel
+def solve_banded(ab, rhs, kl, ku):
+    """Solve A x = rhs in place (``rhs`` becomes x; ``ab`` is destroyed). Returns False if
+    A is singular to working precision. ``ab`` is best C-contiguous (rows of the band)."""
+    return _banded_lu(ab, rhs, kl, ku)
+
+
+@inlined_kernel
+def solve_banded_inlined(ab, rhs, kl, ku):
+    """``solve_banded`` compiled into its caller, at the caller's vectorisation: the 3-D
+    implicit step's (``Implicit3DScheme.vectorisation``). The planar kernels call
+    ``solve_banded``, compiled once for all of them."""
+    return _banded_lu(ab, rhs, kl, ku)

@@ -28,7 +28,7 @@ import math
 import numpy as np
 
 from fibrerun._jit import kernel
-from fibrerun.kernels.banded import band_add, solve_banded
+from fibrerun.kernels.banded import band_add, solve_banded_inlined
 from fibrerun.kernels.bonds import spring_force, spring_stiffness
 from fibrerun.kernels.bonds3d import bending_jacobian_3d, bending_torque_3d, tangent_basis
 from fibrerun.kernels.hydrodynamics import interaction_size, solve_interacting
@@ -264,7 +264,7 @@ def make_implicit_step_3d(bdf2: bool, effects, oscillating: bool):
                 work[I3_XS, :n], work[I3_YS, :n], work[I3_ZS, :n], gradient, spin, hh, system[nu * (WIDTH + 1) :],
             ):  # fmt: skip
                 return False
-        elif not solve_banded(ab, rhs, KL, KL):
+        elif not solve_banded_inlined(ab, rhs, KL, KL):
             return False
         if bdf2:
             history[:, :] = state

@@ -9,7 +9,8 @@ One step of length dt, in the listing's order:
 2. explicit Euler velocity update of V and w from drag, springs and bending (2.27-2.29, 2.39),
    the flow and its spin at each element centre;
 3. the tangential no-slip impulses (2.24): both tangential components at each contact, from a
-   symmetric block-tridiagonal system of 2 x 2 blocks, O(N) block elimination;
+   symmetric block-tridiagonal system of 2 x 2 blocks, in O(N): one step of odd-even
+   reduction, then twisted block elimination of the half-length rest (``solve_contacts``);
 4. trapezoidal update of positions and orientations (2.40): ``r += (V_old + V_new) dt / 2``,
    q turned by ``(w_old + w_new) dt / 2`` (``fibrerun.kernels.rotation``).
 
@@ -17,6 +18,12 @@ The angular correction (2.26) is defined in the plane only, by the bond angle al
 thesis's printed tridiagonal routine too: the 3-D scheme takes neither. A fibre whose start
 and flow keep it in the x-y plane stays in it to the last bit (every out-of-plane term is a
 product with a zero), and its motion is the planar kernel's to rounding. One fibre of any N.
+
+Per element-step it costs 2.2 to 2.6 times the planar kernel (``benchmarks/bench_space.py``).
+The step does about four times the planar step's arithmetic (six degrees of freedom, 2 x 2
+blocks, quaternions); what brings the ratio down: no reference counting of a quiet step
+(``stepping.quiet_step``), the reduced solve, bending without divisions, fused
+multiply-adds, one vector per loop iteration (``Thesis3DScheme.vectorisation``).
 """
 
 from __future__ import annotations
@@ -157,7 +164,8 @@ def solve_contacts(work, reduced, m, d):
 
     1. The even contacts' rows give ``f_j = (R_j - L_j f_j-1 - L_j+1^T f_j+1) / d`` (their
        diagonal is d I). Put into the odd contacts' rows they leave a block-tridiagonal
-       system half as long (``_reduced_row``), each row independent: the loop vectorises.
+       system half as long (``_reduced_row``). The loop forms that row for every contact
+       (the even ones' go unused), so that it runs contiguous and vectorises.
     2. That system by twisted elimination, as the planar solver
        (``fibrerun.kernels.tridiagonal``): rows above its middle row eliminated downwards,
        rows below upwards, in one loop; then the middle solved and the solution substituted
@@ -318,10 +326,11 @@ def make_thesis3d_advance(effects, oscillating: bool):
                 ex, ey, ez = x[k] - x[k - 1], y[k] - y[k - 1], z[k] - z[k - 1]
                 length = math.sqrt(ex * ex + ey * ey + ez * ez)
                 inv = 1.0 / length
-                nx[k], ny[k], nz[k] = ex * inv, ey * inv, ez * inv
+                bx, by, bz = ex * inv, ey * inv, ez * inv
+                nx[k], ny[k], nz[k] = bx, by, bz
                 if stretching:
                     f = spring_force(ks[k], length)
-                    fx[k], fy[k], fz[k] = f * nx[k], f * ny[k], f * nz[k]
+                    fx[k], fy[k], fz[k] = f * bx, f * by, f * bz
             if bending:
                 wide = 0  # bonds bent beyond the series
                 for k in range(1, n):
@@ -365,12 +374,12 @@ def make_thesis3d_advance(effects, oscillating: bool):
                     )  # fmt: skip
                     r1[k] = -(t1x[k] * sx + t1y[k] * sy + t1z[k] * sz)
                     r2[k] = -(t2x[k] * sx + t2y[k] * sy + t2z[k] * sz)
-                    if k >= 2:
-                        l11[k], l12[k], l21[k], l22[k] = contact_coupling(
-                            t1x[k], t1y[k], t1z[k], t2x[k], t2y[k], t2z[k],
-                            t1x[k - 1], t1y[k - 1], t1z[k - 1], t2x[k - 1], t2y[k - 1], t2z[k - 1],
-                            c.inv_ctr, c.inv_crot,
-                        )  # fmt: skip
+                    # to the contact before; contact 1's is 0, as its basis row 0 holds zeros
+                    l11[k], l12[k], l21[k], l22[k] = contact_coupling(
+                        t1x[k], t1y[k], t1z[k], t2x[k], t2y[k], t2z[k],
+                        t1x[k - 1], t1y[k - 1], t1z[k - 1], t2x[k - 1], t2y[k - 1], t2z[k - 1],
+                        c.inv_ctr, c.inv_crot,
+                    )  # fmt: skip
                 solve_contacts(work, reduced, n - 1, diag)
                 for k in range(1, n):
                     # J = f1 t1 + f2 t2, and n x J = f1 t2 - f2 t1

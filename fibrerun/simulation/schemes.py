@@ -164,9 +164,10 @@ class Scheme:
         """The kernel of ``key`` in words."""
         raise NotImplementedError
 
-    def vectorisation(self, key: tuple) -> tuple[int, int | None]:
-        """The vector width and full-unroll cap the kernel is compiled at (``hot_loop_vectorisation``)."""
-        return HOT_LOOP_VECTOR_WIDTH, None
+    def vectorisation(self, key: tuple) -> tuple[int, int | None, int | None]:
+        """The vector width, full-unroll cap and interleave the kernel is compiled at
+        (``hot_loop_vectorisation``)."""
+        return HOT_LOOP_VECTOR_WIDTH, None, None
 
     def allocate(self, resolveds: list[ResolvedScene], lanes: int = 1) -> Any:
         """Fresh arguments for the fibres, in ``lanes`` lanes."""
@@ -346,15 +347,15 @@ class ThesisScheme(Scheme):
             f"{_effects_text(effects)}"
         )
 
-    def vectorisation(self, key: tuple) -> tuple[int, int | None]:
+    def vectorisation(self, key: tuple) -> tuple[int, int | None, int | None]:
         """One fibre: the common width. A block: one vector across its ``LANE_BLOCK`` fibres
         (batch at N = 60: 4.8 -> 4.1 ns per element-step against 4 doubles), loops kept as
         loops, except with the angular correction, whose bond loop calls ``atan`` lane by lane
         and runs faster at the common width (10.4 against 12.7)."""
         effects, block = key[1], key[-1] > 0
         if not block:
-            return HOT_LOOP_VECTOR_WIDTH, None
-        return (HOT_LOOP_VECTOR_WIDTH if effects.angular_correction else LANE_BLOCK), LANE_BLOCK - 1
+            return HOT_LOOP_VECTOR_WIDTH, None, None
+        return (HOT_LOOP_VECTOR_WIDTH if effects.angular_correction else LANE_BLOCK), LANE_BLOCK - 1, None
 
     def allocate(self, resolveds: list[ResolvedScene], lanes: int = 1) -> ThesisLanes:
         """Fibres of one batch key from their starts, in ``lanes`` lanes: those beyond the
@@ -601,6 +602,12 @@ class Implicit3DScheme(ImplicitScheme):
     space3d = True
     frame_rows = SPACE_FRAME_ROWS
 
+    def vectorisation(self, key: tuple) -> tuple[int, int | None, int | None]:
+        """The common width, one vector an iteration: the banded solve's rows (20 to 30
+        entries in 3-D) ran one vector iteration of 16 and a scalar rest; li-bdf2 at N = 40,
+        735 -> 673 ns per element-step (``benchmarks/bench_space.py``)."""
+        return HOT_LOOP_VECTOR_WIDTH, None, 1
+
 
 class RigidScheme(_OneFibreScheme):
     """The rigid limit: RK4 on the 6-number body state in ``history``."""
@@ -639,6 +646,12 @@ class Thesis3DScheme(_OneFibreScheme):
 
     def make(self, key: tuple):
         return make_thesis3d_advance(*key[1:])
+
+    def vectorisation(self, key: tuple) -> tuple[int, int | None, int | None]:
+        """The common width, one vector an iteration: at N = 20 and 40, 2.5 ns per
+        element-step less than LLVM's four (about 10 %; the same at N = 80;
+        ``benchmarks/bench_space.py``)."""
+        return HOT_LOOP_VECTOR_WIDTH, None, 1
 
     def system(self, resolved: ResolvedScene) -> np.ndarray:
         """Scratch for the no-slip solve (``thesis3d.solve_contacts``)."""
