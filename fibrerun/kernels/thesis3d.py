@@ -19,7 +19,7 @@ thesis's printed tridiagonal routine too: the 3-D scheme takes neither. A fibre 
 and flow keep it in the x-y plane stays in it to the last bit (every out-of-plane term is a
 product with a zero), and its motion is the planar kernel's to rounding. One fibre of any N.
 
-Per element-step it costs 2.2 to 2.6 times the planar kernel (``benchmarks/bench_space.py``).
+Per element-step it costs 2.0 to 2.6 times the planar kernel (``benchmarks/bench_space.py``).
 The step does about four times the planar step's arithmetic (six degrees of freedom, 2 x 2
 blocks, quaternions); what brings the ratio down: no reference counting of a quiet step
 (``stepping.quiet_step``), the reduced solve, bending without divisions, fused

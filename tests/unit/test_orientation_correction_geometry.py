@@ -10,6 +10,9 @@ from hypothesis import strategies as st
 from fibrerun.kernels.correction import bond_angle_branch, correction_torques
 from fibrerun.kernels.geometry import bond_strain_extremes, chord_deflection, flow_profile, max_relative_speed
 from fibrerun.kernels.orientation import track_quarters, unwrapped_orientation
+from fibrerun.kernels.stepping import DIVERGED
+from fibrerun.scenes.resolve import load_scene
+from fibrerun.simulation.driver import Stepper
 
 
 def sweep(phi_deg, dt):
@@ -109,3 +112,42 @@ def test_nonfinite_lengths_surface_as_the_max_strain():
     x[3] = np.nan
     smin, kmin, smax, kmax, _ = bond_strain_extremes(x, y)
     assert math.isnan(smax) and kmax == 3
+
+
+@pytest.mark.parametrize(
+    "motion",
+    [
+        {"motion": "rigid", "integrator": {"scheme": "thesis", "dt": 5e-4}},
+        {"motion": "rigid", "space": "3d", "integrator": {"scheme": "thesis", "dt": 5e-4}},
+        {"integrator": {"scheme": "li-bdf2", "dt": 5e-4}},
+        {"space": "3d", "integrator": {"scheme": "li-bdf2", "dt": 5e-4}},
+        {"space": "3d", "integrator": {"scheme": "thesis", "dt": 1e-4}},
+    ],
+    ids=["rigid", "rigid-3d", "li-bdf2", "li-bdf2-3d", "thesis-3d"],
+)
+def test_a_quiet_step_skips_after_step_and_changes_nothing(motion):
+    """A one-fibre kernel calls ``after_step`` only on a step that is not quiet
+    (``stepping.quiet_step``). Run with the guard due every step, so that no step is quiet,
+    the fibre crosses each quarter at the same time and ends in the same state, bit for bit;
+    and the guard still looks when it is due (a strain bound of 1e-300 stops the run at the
+    first look)."""
+    fibre = {"elements": 8, "k_el": 2e4, "Re_p": 0.01}
+    scene = load_scene({"fibre": fibre, "start": {"tilt_deg": 10.0}, "stop": {"t_end": 100.0}, **motion})
+    runs = []
+    for every in (None, 1):
+        stepper = Stepper(scene)
+        args = stepper.lanes.args
+        assert args.consts.monitor_every >= 5  # quiet steps happen
+        if every:
+            stepper.lanes = stepper.lanes._replace(args=args._replace(consts=args.consts._replace(monitor_every=every)))
+        stepper.advance(round(25.0 / args.consts.dt))  # past t90 and t180
+        runs.append(stepper.lanes.args)
+    quiet, loud = runs
+    assert np.isfinite(quiet.crossing_t[:2]).all()
+    np.testing.assert_array_equal(quiet.crossing_t, loud.crossing_t)
+    np.testing.assert_array_equal(quiet.state, loud.state)
+    guarded = Stepper(scene)
+    args = guarded.lanes.args
+    guarded.lanes = guarded.lanes._replace(args=args._replace(consts=args.consts._replace(max_abs_strain=1e-300)))
+    assert guarded.advance(10 * args.consts.monitor_every) == DIVERGED
+    assert guarded.lanes.args.failure[1] == args.consts.monitor_every
