@@ -140,8 +140,10 @@ def hot_loop_vectorisation(
     ``MEMORY_CHECKS`` (3-D thesis step at N = 40: 47 -> 36 ns per element-step).
     ``interleave`` fixes how many vectors an iteration of a vectorised loop takes: LLVM's
     choice of 4 leaves a loop of 20 elements one vector iteration and a scalar rest.
-    Element-wise IEEE arithmetic gives the same bits in vector and scalar form, so results do
-    not change (tested). The options are global to LLVM, so they are set only while compiling
+    Element-wise IEEE arithmetic gives the same bits in vector and scalar form (tested). A
+    forced width also lets LLVM reorder a loop's floating-point sum (it takes the width as a
+    hint that permits it): such a sum, the banded solve's back substitution among them, is
+    added in partial sums, the same bits from run to run but not a scalar loop's. The options are global to LLVM, so they are set only while compiling
     and restored after. With a fixed width LLVM reports every loop it cannot vectorise
     ("remark: ... loop not vectorized", on stderr): those lines are dropped, anything else
     written to stderr meanwhile is passed on.
