@@ -105,11 +105,10 @@ RD11, RD12, RD22, RC11, RC12, RC21, RC22, RY1, RY2 = range(9)
 N_REDUCED = 9
 
 
-@inlined_kernel
-def reduced_shape(elements):
-    """The shape of ``solve_contacts``'s scratch for a chain of ``elements``, m = N - 1
-    contacts, by contact (entries 0 and m + 1 stay zero)."""
-    return N_REDUCED, elements + 1
+def reduced_size(elements: int) -> int:
+    """Length of ``solve_contacts``'s scratch for a chain of ``elements`` (m = N - 1 contacts):
+    ``N_REDUCED`` rows of N + 1 entries, by contact (entries 0 and m + 1 stay zero)."""
+    return N_REDUCED * (elements + 1)
 
 
 @inlined_kernel
@@ -158,7 +157,7 @@ def solve_contacts(work, reduced, m, d):
     """Solve the no-slip system of m contacts (entries 1 .. m of the work rows): diagonal
     blocks ``d I``, coupling blocks L_k (B_L11 .. B_L22; contact k to k-1, k >= 2; zero at
     entries 0, 1 and m + 1) and right-hand sides R (B_R1, B_R2; zero at 0 and m + 1); the
-    impulses overwrite R. ``reduced`` is scratch, ``reduced_shape(m + 1)``.
+    impulses overwrite R. ``reduced`` is scratch, (N_REDUCED, m + 2) (``reduced_size``).
 
     One step of odd-even reduction, then twisted block elimination:
 
@@ -272,7 +271,7 @@ def make_thesis3d_advance(effects, oscillating: bool):
     ``EffectFlags``: drag, stretching, bending and no_slip act here) and flow (any linear flow,
     modulated in time if ``oscillating``). Same signature and return codes as
     ``make_implicit_advance``; the state is (N_SPACE, N) (``fibrerun.kernels.layout``), and
-    ``system`` the solve's scratch (``reduced_shape``).
+    ``system`` the solve's scratch (``reduced_size``).
 
     Products and sums may fuse (``fibrerun._jit.fused_kernel``): 10 % faster here, and a
     test finds the same motion as without, to rounding."""
@@ -311,7 +310,7 @@ def make_thesis3d_advance(effects, oscillating: bool):
         r1, r2 = work[B_R1], work[B_R2]
         jx, jy, jz, mx, my, mz = work[B_JX], work[B_JY], work[B_JZ], work[B_MX], work[B_MY], work[B_MZ]
         dx, dy, dz = work[E_DX], work[E_DY], work[E_DZ]
-        reduced = system.reshape(reduced_shape(n))
+        reduced = system.reshape((N_REDUCED, system.size // N_REDUCED))
         u0, v0, vz0 = work[E_VX0], work[E_VY0], work[E_VZ0]
         wx0, wy0, wz0 = work[E_WX0], work[E_WY0], work[E_WZ0]
         dt = c.dt

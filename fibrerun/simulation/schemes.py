@@ -72,7 +72,7 @@ from fibrerun.kernels.rigid import make_rigid_advance
 from fibrerun.kernels.rigid3d import make_rigid3d_advance
 from fibrerun.kernels.stepping import STOPPED, StepConstants
 from fibrerun.kernels.thesis import make_thesis_advance
-from fibrerun.kernels.thesis3d import make_thesis3d_advance, reduced_shape
+from fibrerun.kernels.thesis3d import make_thesis3d_advance, reduced_size
 from fibrerun.physics.flows import FLOW_KINDS, LINEAR, OSCILLATING, SHEAR
 from fibrerun.scenes.resolve import ResolvedScene
 from fibrerun.simulation.batching import BLOCK_MIN
@@ -164,10 +164,13 @@ class Scheme:
         """The kernel of ``key`` in words."""
         raise NotImplementedError
 
+    interleave: int | None = None
+    """Vectors a loop iteration takes (``hot_loop_vectorisation``); None: LLVM's choice."""
+
     def vectorisation(self, key: tuple) -> tuple[int, int | None, int | None]:
         """The vector width, full-unroll cap and interleave the kernel is compiled at
         (``hot_loop_vectorisation``)."""
-        return HOT_LOOP_VECTOR_WIDTH, None, None
+        return HOT_LOOP_VECTOR_WIDTH, None, self.interleave
 
     def allocate(self, resolveds: list[ResolvedScene], lanes: int = 1) -> Any:
         """Fresh arguments for the fibres, in ``lanes`` lanes."""
@@ -601,12 +604,9 @@ class Implicit3DScheme(ImplicitScheme):
     name = "implicit-3d"
     space3d = True
     frame_rows = SPACE_FRAME_ROWS
-
-    def vectorisation(self, key: tuple) -> tuple[int, int | None, int | None]:
-        """The common width, one vector an iteration: the banded solve's rows (20 to 30
-        entries in 3-D) ran one vector iteration of 16 and a scalar rest; li-bdf2 at N = 40,
-        735 -> 673 ns per element-step (``benchmarks/bench_space.py``)."""
-        return HOT_LOOP_VECTOR_WIDTH, None, 1
+    interleave = 1
+    """The banded solve's rows (20 to 30 entries in 3-D) ran one vector iteration of 16 and a
+    scalar rest; li-bdf2 at N = 40, 735 -> 673 ns per element-step (``bench_space.py``)."""
 
 
 class RigidScheme(_OneFibreScheme):
@@ -639,6 +639,9 @@ class Thesis3DScheme(_OneFibreScheme):
 
     name = "thesis-3d"
     frame_rows = SPACE_FRAME_ROWS
+    interleave = 1
+    """At N = 20 and 40, 2.5 ns per element-step less than LLVM's four vectors (about 10 %;
+    the same at N = 80; ``bench_space.py``)."""
 
     def kernel_key(self, resolved: ResolvedScene, batched: bool = False) -> tuple:
         plan = resolved.plan
@@ -647,15 +650,9 @@ class Thesis3DScheme(_OneFibreScheme):
     def make(self, key: tuple):
         return make_thesis3d_advance(*key[1:])
 
-    def vectorisation(self, key: tuple) -> tuple[int, int | None, int | None]:
-        """The common width, one vector an iteration: at N = 20 and 40, 2.5 ns per
-        element-step less than LLVM's four (about 10 %; the same at N = 80;
-        ``benchmarks/bench_space.py``)."""
-        return HOT_LOOP_VECTOR_WIDTH, None, 1
-
     def system(self, resolved: ResolvedScene) -> np.ndarray:
         """Scratch for the no-slip solve (``thesis3d.solve_contacts``)."""
-        return np.zeros(math.prod(reduced_shape(resolved.elements)))
+        return np.zeros(reduced_size(resolved.elements))
 
     def describe(self, key: tuple) -> str:
         _, effects, oscillating = key

@@ -26,7 +26,7 @@ from fibrerun.kernels.layout import (
     WX,
 )
 from fibrerun.kernels.rotation import element_axis, half_turn_libm, quaternion_from_axis, turned
-from fibrerun.kernels.thesis3d import reduced_shape, solve_contacts
+from fibrerun.kernels.thesis3d import N_REDUCED, reduced_size, solve_contacts
 from fibrerun.scenes.resolve import load_scene
 from fibrerun.simulation.driver import Stepper
 
@@ -119,7 +119,7 @@ def test_block_solve_matches_a_dense_solve(m):
             dense[2 * k - 4 : 2 * k - 2, 2 * k - 2 : 2 * k] = block.T
     rhs = rng.normal(size=2 * m)
     work[B_R1, 1 : m + 1], work[B_R2, 1 : m + 1] = rhs[0::2], rhs[1::2]
-    solve_contacts(work, np.zeros(reduced_shape(m + 1)), m, d)
+    solve_contacts(work, np.zeros(reduced_size(m + 1)).reshape((N_REDUCED, -1)), m, d)
     solution = np.linalg.solve(dense, rhs)
     np.testing.assert_allclose(work[B_R1, 1 : m + 1], solution[0::2], rtol=1e-12, atol=1e-14)
     np.testing.assert_allclose(work[B_R2, 1 : m + 1], solution[1::2], rtol=1e-12, atol=1e-14)
