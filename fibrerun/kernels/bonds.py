@@ -51,6 +51,17 @@ def fluid_at_3d(x, y, z, g):
 
 
 @inlined_kernel
+def fluid_and_spin_3d(x, y, z, linear, g):
+    """The fluid's velocity and spin at (x, y, z): the thesis's U = y (spin -1/2 about z), or
+    with ``linear`` the flow ``g`` (``fluid_at_3d``). The thesis's flow through ``g`` gives
+    the same bits: its zero entries add signed zeros only."""
+    if linear:
+        uf, vf, wf = fluid_at_3d(x, y, z, g)
+        return uf, vf, wf, g[9], g[10], g[11]
+    return y, 0.0, 0.0, 0.0, 0.0, -0.5
+
+
+@inlined_kernel
 def element_drag(u, v, w, uf, vf, wf, drag_t, drag_r):
     """Stokes drag and torque on an element in a fluid moving at (uf, vf) and spinning at wf
     at its centre (Eqs. 2.20, 2.21), with ``drag_t = 6 pi``, ``drag_r = 8 pi``:

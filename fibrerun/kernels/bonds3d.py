@@ -75,17 +75,15 @@ def bending_torque_3d(kb, lx, ly, lz, rx, ry, rz):
 
 @inlined_kernel
 def tangent_basis(nx, ny, nz):
-    """A right-handed orthonormal (t1, t2) across the unit bond normal n (t1 x t2 = n):
-    t1 = (n_y, -n_x, 0) / |.| while the bond is within 45 degrees of the x-y plane (in the
-    plane t2 is -z), else t1 = (0, n_z, -n_y) / |.|; t2 = n x t1."""
-    rho2 = nx * nx + ny * ny
-    near_plane = rho2 > 0.5  # selects, no branch: a loop of these vectorises
-    ax = ny if near_plane else 0.0
-    ay = -nx if near_plane else nz
-    az = 0.0 if near_plane else -ny
-    inv = 1.0 / math.sqrt(rho2 if near_plane else ny * ny + nz * nz)
-    ax, ay, az = ax * inv, ay * inv, az * inv
-    return ax, ay, az, ny * az - nz * ay, nz * ax - nx * az, nx * ay - ny * ax
+    """A right-handed orthonormal (t1, t2) across the unit bond normal n (t1 x t2 = n),
+    rational in n: the images of (-s y, -z) under the rotation that takes s x onto n, with
+    s = sign(n_x), ``R = c I + [k]_x + k k^T / (1 + c)``, ``k = s x X n``, ``c = |n_x|``. One
+    division and no square root; ``1 + c >= 1``, so it holds its precision for any n. In the
+    plane (n_z = 0) t1 = (n_y, -n_x, 0) and t2 = (0, 0, -1) (to rounding), with exact zeros."""
+    s = 1.0 if nx >= 0.0 else -1.0  # a select, no branch: a loop of these vectorises
+    c = s * nx
+    h = 1.0 / (1.0 + c)
+    return ny, -s * (c + nz * nz * h), s * ny * nz * h, s * nz, ny * nz * h, -(c + ny * ny * h)
 
 
 @inlined_kernel
@@ -97,6 +95,17 @@ def slip_3d(vlx, vly, vlz, wlx, wly, wlz, vrx, vry, vrz, wrx, wry, wrz, nx, ny, 
         vry - vly - (sz * nx - sx * nz),
         vrz - vlz - (sx * ny - sy * nx),
     )
+
+
+@inlined_kernel
+def impulse_3d(f1, f2, t1x, t1y, t1z, t2x, t2y, t2z):
+    """A contact's impulse J = f1 t1 + f2 t2 from its components in the tangent basis, and
+    ``n x J = f1 t2 - f2 t1`` (t1 x t2 = n): per C_tr and C_rot, what it adds to the
+    velocities and spins of its elements (see the module)."""
+    return (
+        f1 * t1x + f2 * t2x, f1 * t1y + f2 * t2y, f1 * t1z + f2 * t2z,
+        f1 * t2x - f2 * t1x, f1 * t2y - f2 * t1y, f1 * t2z - f2 * t1z,
+    )  # fmt: skip
 
 
 @inlined_kernel

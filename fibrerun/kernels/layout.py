@@ -74,15 +74,13 @@ N_SPACE = 13
 
 # The 3-D thesis scheme's work rows (N_WORK_3D, N + 1), padded by bond: normals, spring force
 # vectors, bending torques, the contact's tangent basis (t1, t2), the no-slip system's
-# coupling blocks to the previous contact, right-hand side (then the impulses), and each
-# contact's impulse J and n x J / C_rot; by element: axes and the velocities at the start of
-# the step.
+# coupling blocks to the previous contact, right-hand side (then the impulses' components);
+# by element: axes and the velocities at the start of the step.
 (B_NX, B_NY, B_NZ, B_FX, B_FY, B_FZ, B_TX, B_TY, B_TZ) = range(9)
 (B_T1X, B_T1Y, B_T1Z, B_T2X, B_T2Y, B_T2Z) = range(9, 15)
 (B_L11, B_L12, B_L21, B_L22, B_R1, B_R2) = range(15, 21)
 (E_DX, E_DY, E_DZ, E_VX0, E_VY0, E_VZ0, E_WX0, E_WY0, E_WZ0) = range(21, 30)
-(B_JX, B_JY, B_JZ, B_MX, B_MY, B_MZ) = range(30, 36)
-N_WORK_3D = 36
+N_WORK_3D = 30
 
 # The 3-D rigid body's state in ``history[0, :N_BODY_3D]``: centre, unit axis p, centre
 # velocity, angular velocity.

@@ -19,11 +19,15 @@ thesis's printed tridiagonal routine too: the 3-D scheme takes neither. A fibre 
 and flow keep it in the x-y plane stays in it to the last bit (every out-of-plane term is a
 product with a zero), and its motion is the planar kernel's to rounding. One fibre of any N.
 
-Per element-step it costs 2.0 to 2.6 times the planar kernel (``benchmarks/bench_space.py``).
-The step does about four times the planar step's arithmetic (six degrees of freedom, 2 x 2
-blocks, quaternions); what brings the ratio down: no reference counting of a quiet step
-(``stepping.quiet_step``), the reduced solve, bending without divisions, fused
-multiply-adds, one vector per loop iteration (``Thesis3DScheme.vectorisation``).
+Per element-step it costs 2.0 to 2.2 times the planar kernel (``benchmarks/bench_space.py``;
+its no-slip part 1.8 to 2.2 times the planar one's, the rest 1.8 to 2.7 times). The step
+does three to four times the planar step's arithmetic (six degrees of freedom, 2 x 2 blocks,
+quaternions); what brings the ratio down: no reference counting of a quiet step
+(``stepping.quiet_step``), the reduced solve and its substitution from kept ``P^-1 z`` and
+``P^-1 C^T``, bending without divisions, a tangent basis without a square root, the
+impulses formed where they act, the thesis's shear as its own code (as in the plane),
+fused multiply-adds, one vector per loop iteration (``Thesis3DScheme.vectorisation``), and
+arrays that start on a cache line.
 """
 
 from __future__ import annotations
@@ -34,12 +38,13 @@ import math
 import numpy as np
 
 from fibrerun._jit import fused_kernel, inlined_kernel
-from fibrerun.kernels.bonds import element_drag, fluid_at_3d, spring_force
+from fibrerun.kernels.bonds import element_drag, fluid_and_spin_3d, spring_force
 from fibrerun.kernels.bonds3d import (
     bending_torque_3d,
     bending_torque_series,
     bent_within_series,
     contact_coupling,
+    impulse_3d,
     slip_3d,
     tangent_basis,
 )
@@ -47,16 +52,10 @@ from fibrerun.kernels.layout import (
     B_FX,
     B_FY,
     B_FZ,
-    B_JX,
-    B_JY,
-    B_JZ,
     B_L11,
     B_L12,
     B_L21,
     B_L22,
-    B_MX,
-    B_MY,
-    B_MZ,
     B_NX,
     B_NY,
     B_NZ,
@@ -131,25 +130,40 @@ def _reduced_row(a11, a12, a21, a22, b11, b12, b21, b22, f11, f12, f21, f22, q1,
 
 
 @inlined_kernel
-def _eliminated(d11, d12, d22, y1, y2, c11, c12, c21, c22, p11, p12, p22, inv, e11, e12, e22, z1, z2):
-    """Row (D, y) with its neighbour eliminated: that row's pivot P, 1 / det(P), E = P^-1 and
-    its y = z, coupled by C: ``(D - C adj(P) C^T / det(P), y - C E z)``, and the new pivot's
-    1 / det and inverse. The pivot waits on one division, not on an inverse and two block
-    products after it."""
-    g11 = c11 * p22 - c12 * p12
+def _eliminated(d11, d12, d22, y1, y2, c11, c12, c21, c22, p11, p12, p22, inv, z1, z2):
+    """Row (D, y) with its neighbour eliminated: that row's pivot P, 1 / det(P) and its y = z,
+    coupled by C: the new pivot ``D - C adj(P) C^T / det(P)``, its 1 / det and
+    ``y - C P^-1 z``; and for the neighbour's back substitution ``f = w - G f_this``, its
+    ``w = P^-1 z`` and ``G = P^-1 C^T``. The pivot waits on one division, not on an inverse
+    and two block products after it."""
+    g11 = c11 * p22 - c12 * p12  # C adj(P)
     g12 = c12 * p11 - c11 * p12
     g21 = c21 * p22 - c22 * p12
     g22 = c22 * p11 - c21 * p12
     n11 = d11 - (g11 * c11 + g12 * c12) * inv
     n12 = d12 - (g11 * c21 + g12 * c22) * inv
     n22 = d22 - (g21 * c21 + g22 * c22) * inv
-    w1 = e11 * z1 + e12 * z2
-    w2 = e12 * z1 + e22 * z2
+    w1 = (p22 * z1 - p12 * z2) * inv
+    w2 = (p11 * z2 - p12 * z1) * inv
     new_inv = 1.0 / (n11 * n22 - n12 * n12)
     return (
-        n11, n12, n22, new_inv, n22 * new_inv, -n12 * new_inv, n11 * new_inv,
-        y1 - (c11 * w1 + c12 * w2), y2 - (c21 * w1 + c22 * w2),
+        n11, n12, n22, new_inv, y1 - (c11 * w1 + c12 * w2), y2 - (c21 * w1 + c22 * w2),
+        w1, w2, g11 * inv, g21 * inv, g12 * inv, g22 * inv,
     )  # fmt: skip
+
+
+@inlined_kernel
+def _keep_for_substitution(reduced, k, w1, w2, g11, g12, g21, g22):
+    """Keep a row's ``w`` and ``G`` (``_eliminated``) where its y and coupling were."""
+    reduced[RY1, k], reduced[RY2, k] = w1, w2
+    reduced[RC11, k], reduced[RC12, k], reduced[RC21, k], reduced[RC22, k] = g11, g12, g21, g22
+
+
+@inlined_kernel
+def _substituted(reduced, k, j):
+    """Row k's solution from its neighbour j's: ``f_k = w_k - G_k f_j``, in place of w_k."""
+    reduced[RY1, k] -= reduced[RC11, k] * reduced[RY1, j] + reduced[RC12, k] * reduced[RY2, j]
+    reduced[RY2, k] -= reduced[RC21, k] * reduced[RY1, j] + reduced[RC22, k] * reduced[RY2, j]
 
 
 @inlined_kernel
@@ -169,7 +183,8 @@ def solve_contacts(work, reduced, m, d):
        (``fibrerun.kernels.tridiagonal``): rows above its middle row eliminated downwards,
        rows below upwards, in one loop; then the middle solved and the solution substituted
        outwards both ways. The pivots stay in registers; each waits on one division
-       (``_eliminated``).
+       (``_eliminated``). Each eliminated row keeps ``P^-1 z`` and ``P^-1 C^T``, so that a
+       step of the substitution waits on two multiply-adds, not on four.
     3. The odd contacts' impulses and, from them, the even ones (vectorises).
 
     The serial part is half as long as the whole system's elimination. No pivoting: the
@@ -196,58 +211,50 @@ def solve_contacts(work, reduced, m, d):
         )  # fmt: skip
     h = (m + 1) // 2  # the reduced system's row r is contact 2 r - 1
     p = (h + 1) // 2
-    # each sweep's last pivot P, 1 / det(P), E and y; before its first row, a pivot I coupled
-    # by C = 0 (contact 1 has no L_1, and row h no row below)
-    dp11, dp12, dp22, dinv, de11, de12, de22, dy1, dy2 = 1.0, 0.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0
-    up11, up12, up22, uinv, ue11, ue12, ue22, uy1, uy2 = 1.0, 0.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0
+    # each sweep's last pivot P, 1 / det(P) and y; before its first row, a pivot I coupled by
+    # C = 0 (contact 1 has no L_1, and row h no row below)
+    dp11, dp12, dp22, dinv, dy1, dy2 = 1.0, 0.0, 1.0, 1.0, 0.0, 0.0
+    up11, up12, up22, uinv, uy1, uy2 = 1.0, 0.0, 1.0, 1.0, 0.0, 0.0
     uc11, uc12, uc21, uc22 = 0.0, 0.0, 0.0, 0.0
     for j in range(1, h - p + 1):
         k = 2 * j - 1
         if j < p:  # downwards: coupled to the row before by its C
-            dp11, dp12, dp22, dinv, de11, de12, de22, dy1, dy2 = _eliminated(
+            dp11, dp12, dp22, dinv, dy1, dy2, w1, w2, g11, g12, g21, g22 = _eliminated(
                 reduced[RD11, k], reduced[RD12, k], reduced[RD22, k], reduced[RY1, k], reduced[RY2, k],
                 reduced[RC11, k], reduced[RC12, k], reduced[RC21, k], reduced[RC22, k],
-                dp11, dp12, dp22, dinv, de11, de12, de22, dy1, dy2,
+                dp11, dp12, dp22, dinv, dy1, dy2,
             )  # fmt: skip
-            reduced[RD11, k], reduced[RD12, k], reduced[RD22, k], reduced[RY1, k], reduced[RY2, k] = (
-                de11, de12, de22, dy1, dy2,
-            )  # fmt: skip
+            if j > 1:
+                _keep_for_substitution(reduced, k - 2, w1, w2, g11, g12, g21, g22)
         k = 2 * (h + 1 - j) - 1  # upwards: coupled to the row after by that row's C^T
-        up11, up12, up22, uinv, ue11, ue12, ue22, uy1, uy2 = _eliminated(
+        up11, up12, up22, uinv, uy1, uy2, w1, w2, g11, g12, g21, g22 = _eliminated(
             reduced[RD11, k], reduced[RD12, k], reduced[RD22, k], reduced[RY1, k], reduced[RY2, k],
-            uc11, uc21, uc12, uc22, up11, up12, up22, uinv, ue11, ue12, ue22, uy1, uy2,
+            uc11, uc21, uc12, uc22, up11, up12, up22, uinv, uy1, uy2,
         )  # fmt: skip
         uc11, uc12, uc21, uc22 = reduced[RC11, k], reduced[RC12, k], reduced[RC21, k], reduced[RC22, k]
-        reduced[RD11, k], reduced[RD12, k], reduced[RD22, k], reduced[RY1, k], reduced[RY2, k] = (
-            ue11, ue12, ue22, uy1, uy2,
-        )  # fmt: skip
+        if j > 1:
+            _keep_for_substitution(reduced, k + 2, w1, w2, g11, g12, g21, g22)
     # the middle row, both neighbours eliminated (either may be the pivot before the first)
     k = 2 * p - 1
-    q11, q12, q22, _, _, _, _, s1, s2 = _eliminated(
+    q11, q12, q22, _, s1, s2, w1, w2, g11, g12, g21, g22 = _eliminated(
         reduced[RD11, k], reduced[RD12, k], reduced[RD22, k], reduced[RY1, k], reduced[RY2, k],
         reduced[RC11, k], reduced[RC12, k], reduced[RC21, k], reduced[RC22, k],
-        dp11, dp12, dp22, dinv, de11, de12, de22, dy1, dy2,
+        dp11, dp12, dp22, dinv, dy1, dy2,
     )  # fmt: skip
-    _, _, _, _, e11, e12, e22, s1, s2 = _eliminated(
-        q11, q12, q22, s1, s2, uc11, uc21, uc12, uc22, up11, up12, up22, uinv, ue11, ue12, ue22, uy1, uy2
+    if p > 1:
+        _keep_for_substitution(reduced, k - 2, w1, w2, g11, g12, g21, g22)
+    q11, q12, q22, inv, s1, s2, w1, w2, g11, g12, g21, g22 = _eliminated(
+        q11, q12, q22, s1, s2, uc11, uc21, uc12, uc22, up11, up12, up22, uinv, uy1, uy2
     )
-    reduced[RY1, k], reduced[RY2, k] = e11 * s1 + e12 * s2, e12 * s1 + e22 * s2
+    if p < h:
+        _keep_for_substitution(reduced, k + 2, w1, w2, g11, g12, g21, g22)
+    reduced[RY1, k], reduced[RY2, k] = (q22 * s1 - q12 * s2) * inv, (q11 * s2 - q12 * s1) * inv
     for j in range(1, h - p + 1):
         k = 2 * (p - j) - 1
-        if k >= 1:  # f = E (y - C_after^T f_after)
-            s1 = reduced[RY1, k] - (
-                reduced[RC11, k + 2] * reduced[RY1, k + 2] + reduced[RC21, k + 2] * reduced[RY2, k + 2]
-            )
-            s2 = reduced[RY2, k] - (
-                reduced[RC12, k + 2] * reduced[RY1, k + 2] + reduced[RC22, k + 2] * reduced[RY2, k + 2]
-            )
-            reduced[RY1, k] = reduced[RD11, k] * s1 + reduced[RD12, k] * s2
-            reduced[RY2, k] = reduced[RD12, k] * s1 + reduced[RD22, k] * s2
-        k = 2 * (p + j) - 1  # f = E (y - C f_before)
-        s1 = reduced[RY1, k] - (reduced[RC11, k] * reduced[RY1, k - 2] + reduced[RC12, k] * reduced[RY2, k - 2])
-        s2 = reduced[RY2, k] - (reduced[RC21, k] * reduced[RY1, k - 2] + reduced[RC22, k] * reduced[RY2, k - 2])
-        reduced[RY1, k] = reduced[RD11, k] * s1 + reduced[RD12, k] * s2
-        reduced[RY2, k] = reduced[RD12, k] * s1 + reduced[RD22, k] * s2
+        if k >= 1:
+            _substituted(reduced, k, k + 2)
+        k = 2 * (p + j) - 1
+        _substituted(reduced, k, k - 2)
     # the odd contacts' impulses, and the even ones' from theirs (selects: the loop vectorises)
     for k in range(1, m + 1):
         odd = k % 2 == 1
@@ -266,10 +273,10 @@ def solve_contacts(work, reduced, m, d):
 
 
 @functools.cache
-def make_thesis3d_advance(effects, oscillating: bool):
+def make_thesis3d_advance(effects, linear_flow: bool, oscillating: bool):
     """Compile the 3-D thesis-scheme advance kernel for one combination of ``effects`` (an
-    ``EffectFlags``: drag, stretching, bending and no_slip act here) and flow (any linear flow,
-    modulated in time if ``oscillating``). Same signature and return codes as
+    ``EffectFlags``: drag, stretching, bending and no_slip act here) and flow (the thesis's
+    U = y, or with ``linear_flow`` any linear flow, modulated in time if ``oscillating``). Same signature and return codes as
     ``make_implicit_advance``; the state is (N_SPACE, N) (``fibrerun.kernels.layout``), and
     ``system`` the solve's scratch (``reduced_size``).
 
@@ -308,7 +315,6 @@ def make_thesis3d_advance(effects, oscillating: bool):
         t2x, t2y, t2z = work[B_T2X], work[B_T2Y], work[B_T2Z]
         l11, l12, l21, l22 = work[B_L11], work[B_L12], work[B_L21], work[B_L22]
         r1, r2 = work[B_R1], work[B_R2]
-        jx, jy, jz, mx, my, mz = work[B_JX], work[B_JY], work[B_JZ], work[B_MX], work[B_MY], work[B_MZ]
         dx, dy, dz = work[E_DX], work[E_DY], work[E_DZ]
         reduced = system.reshape((N_REDUCED, system.size // N_REDUCED))
         u0, v0, vz0 = work[E_VX0], work[E_VY0], work[E_VZ0]
@@ -354,9 +360,9 @@ def make_thesis3d_advance(effects, oscillating: bool):
                 ax, ay, az = fx[i] - fx[i + 1], fy[i] - fy[i + 1], fz[i] - fz[i + 1]
                 bx, by, bz = tx[i + 1] - tx[i], ty[i + 1] - ty[i], tz[i + 1] - tz[i]
                 if drag:
-                    uf, vf, wf = fluid_at_3d(x[i], y[i], z[i], g)
+                    uf, vf, wf, sx, sy, sz = fluid_and_spin_3d(x[i], y[i], z[i], linear_flow, g)
                     drx, dry, drz = element_drag(u[i], v[i], vz[i], uf, vf, wf, c.drag_t, c.drag_t)
-                    ox, oy, oz = element_drag(wx[i], wy[i], wz[i], g[9], g[10], g[11], c.drag_r, c.drag_r)
+                    ox, oy, oz = element_drag(wx[i], wy[i], wz[i], sx, sy, sz, c.drag_r, c.drag_r)
                     ax, ay, az = ax + drx, ay + dry, az + drz
                     bx, by, bz = bx + ox, by + oy, bz + oz
                 u[i] += ax * c.dt_ctr
@@ -380,23 +386,21 @@ def make_thesis3d_advance(effects, oscillating: bool):
                         c.inv_ctr, c.inv_crot,
                     )  # fmt: skip
                 solve_contacts(work, reduced, n - 1, diag)
-                for k in range(1, n):
-                    # J = f1 t1 + f2 t2, and n x J = f1 t2 - f2 t1
-                    jx[k] = (r1[k] * t1x[k] + r2[k] * t2x[k]) * c.inv_ctr
-                    jy[k] = (r1[k] * t1y[k] + r2[k] * t2y[k]) * c.inv_ctr
-                    jz[k] = (r1[k] * t1z[k] + r2[k] * t2z[k]) * c.inv_ctr
-                    mx[k] = (r1[k] * t2x[k] - r2[k] * t1x[k]) * c.inv_crot
-                    my[k] = (r1[k] * t2y[k] - r2[k] * t1y[k]) * c.inv_crot
-                    mz[k] = (r1[k] * t2z[k] - r2[k] * t1z[k]) * c.inv_crot
             large = 0  # elements whose half turn this step is beyond the series
             for i in range(n):
-                if no_slip:  # J of the contact after the element, less that of the one before
-                    u[i] += jx[i + 1] - jx[i]
-                    v[i] += jy[i + 1] - jy[i]
-                    vz[i] += jz[i + 1] - jz[i]
-                    wx[i] += mx[i] + mx[i + 1]
-                    wy[i] += my[i] + my[i + 1]
-                    wz[i] += mz[i] + mz[i + 1]
+                if no_slip:  # the impulses of the contacts before (0) and after (1) the element
+                    j0x, j0y, j0z, m0x, m0y, m0z = impulse_3d(
+                        r1[i], r2[i], t1x[i], t1y[i], t1z[i], t2x[i], t2y[i], t2z[i]
+                    )
+                    j1x, j1y, j1z, m1x, m1y, m1z = impulse_3d(
+                        r1[i + 1], r2[i + 1], t1x[i + 1], t1y[i + 1], t1z[i + 1], t2x[i + 1], t2y[i + 1], t2z[i + 1]
+                    )
+                    u[i] += (j1x - j0x) * c.inv_ctr
+                    v[i] += (j1y - j0y) * c.inv_ctr
+                    vz[i] += (j1z - j0z) * c.inv_ctr
+                    wx[i] += (m0x + m1x) * c.inv_crot
+                    wy[i] += (m0y + m1y) * c.inv_crot
+                    wz[i] += (m0z + m1z) * c.inv_crot
                 x[i] += (u0[i] + u[i]) * half_dt
                 y[i] += (v0[i] + v[i]) * half_dt
                 z[i] += (vz0[i] + vz[i]) * half_dt

@@ -115,6 +115,7 @@ def fibre_arrays(
     own ``history`` and ``system`` (placeholders where it has none)."""
     n = resolved.elements
     state, alpha, npi = resolved.initial_state()
+    state = _aligned(state)
     ks, kb = resolved.bond_constants()
     orient = np.array([state[X, -1] - state[X, 0], state[Y, -1] - state[Y, 0], 0.0, resolved.dt, resolved.dt])
     counters = np.zeros(N_COUNTERS, dtype=np.int64)
@@ -129,8 +130,8 @@ def fibre_arrays(
         kb,
         alpha,
         npi,
-        np.zeros((max(N_WORK, N_WORK_3D), max(n + 1, N_BODY_3D + 1))),
-        np.zeros(1) if system is None else system,
+        _aligned(np.zeros((max(N_WORK, N_WORK_3D), max(n + 1, N_BODY_3D + 1)))),
+        np.zeros(1) if system is None else _aligned(system),
         resolved.step_constants(),
         orient,
         counters,
@@ -301,6 +302,15 @@ def _aligned_zeros(count: int) -> np.ndarray:
     buffer = np.zeros(count + 8)
     start = (-buffer.ctypes.data % 64) // 8
     return buffer[start : start + count]
+
+
+def _aligned(array: np.ndarray) -> np.ndarray:
+    """A copy of ``array`` that starts on a 64-byte cache line (``_aligned_zeros``): a
+    one-fibre kernel's rows then sit alike from one run to the next (the 3-D thesis step's
+    speed varied by up to 5 % with where malloc put them; aligned, it runs at the fast end)."""
+    aligned = _aligned_zeros(array.size).reshape(array.shape)
+    aligned[...] = array
+    return aligned
 
 
 def _coefficients(c: StepConstants, n: int) -> np.ndarray:
@@ -645,7 +655,7 @@ class Thesis3DScheme(_OneFibreScheme):
 
     def kernel_key(self, resolved: ResolvedScene, batched: bool = False) -> tuple:
         plan = resolved.plan
-        return (self.name, plan.effects, _flow_switches(plan)[1])
+        return (self.name, plan.effects, *_flow_switches(plan))
 
     def make(self, key: tuple):
         return make_thesis3d_advance(*key[1:])
@@ -655,8 +665,8 @@ class Thesis3DScheme(_OneFibreScheme):
         return np.zeros(reduced_size(resolved.elements))
 
     def describe(self, key: tuple) -> str:
-        _, effects, oscillating = key
-        return f"thesis scheme in 3-D, one fibre, {_flow_text(True, oscillating)}; {_effects_text(effects)}"
+        _, effects, linear, oscillating = key
+        return f"thesis scheme in 3-D, one fibre, {_flow_text(linear, oscillating)}; {_effects_text(effects)}"
 
 
 class Rigid3DScheme(_OneFibreScheme):

@@ -100,6 +100,15 @@ def test_runs_are_bit_for_bit_reproducible_and_type_stable():
     assert len(Stepper(load_scene(scene)).kernel.signatures) == 1
 
 
+@pytest.mark.parametrize("extra", [{"space": "3d"}, {"integrator": {"scheme": "li-bdf2", "dt": 0.01}}])
+def test_a_one_fibre_kernel_steps_arrays_that_start_on_a_cache_line(extra):
+    """Where malloc puts them changed the 3-D step's speed by up to 5 %; aligned, it does not
+    depend on the run (the planar batch's arena is aligned alike)."""
+    args = Stepper(load_scene({**merged(TRIAL_1B, stop={"t_end": 1.0}), **extra})).lanes.args
+    for array in (args.state, args.work, args.system):
+        assert array.ctypes.data % 64 == 0
+
+
 def test_a_blow_up_is_a_recorded_divergence():
     """Trial 3(a)'s stiffness at 33 times its stable step: warned of, then the spring mode explodes."""
     scene = {

@@ -90,6 +90,17 @@ def test_tangent_basis_is_orthonormal_and_right_handed(n):
     np.testing.assert_allclose(np.cross(frame[0], frame[1]), nv, atol=1e-14)
 
 
+@settings(max_examples=200, deadline=None)
+@given(st.floats(-math.pi, math.pi))
+def test_the_tangent_basis_of_a_bond_in_the_plane_keeps_the_plane_exactly(angle):
+    """In the x-y plane t1 = (n_y, -n_x, 0) and t2 = -z with exact zeros, so that a planar
+    fibre in 3-D meets no out-of-plane impulse at all (App. D's tangent)."""
+    nx, ny = math.cos(angle), math.sin(angle)
+    t1x, t1y, t1z, t2x, t2y, t2z = _basis(np.array([nx, ny, 0.0]))
+    assert (t1x, t1y, t1z, t2x, t2y) == (ny, -nx, 0.0, 0.0, 0.0)
+    assert t2z == pytest.approx(-1.0, abs=4e-16)
+
+
 @settings(max_examples=100, deadline=None)
 @given(unit, unit, st.floats(0.0, 0.5))
 def test_a_turn_is_a_rotation_by_the_rotation_vector(axis, spin, angle):

@@ -103,14 +103,23 @@ def test_a_rigid_chain_in_oscillating_shear_follows_jeffery_in_the_integrated_st
     assert np.max(np.abs(np.degrees(np.unwrap(np.arctan2(ex, ey))) - expected)) < 1e-6
 
 
-@pytest.mark.parametrize("integrator", [{"scheme": "thesis", "dt": 1e-4}, {"scheme": "li-bdf2", "dt": 0.01}])
-def test_the_general_flow_code_with_the_thesis_shear_gives_its_crossings(integrator):
+@pytest.mark.parametrize(
+    "integrator, space",
+    [
+        ({"scheme": "thesis", "dt": 1e-4}, {}),
+        ({"scheme": "li-bdf2", "dt": 0.01}, {}),
+        ({"scheme": "thesis", "dt": 1e-4}, {"space": "3d", "start": {"direction": [0.2, 1.0, 0.3]}}),
+    ],
+    ids=["thesis", "li-bdf2", "thesis-3d"],
+)
+def test_the_general_flow_code_with_the_thesis_shear_gives_its_crossings(integrator, space):
     """A modulation of 1 + 0 cos takes the general-flow kernels with U = y: they must agree to the last bit."""
     base = {
         "fibre": {"elements": N, "k_el": 1e4, "Re_p": 0.1},
         "start": "centred",
         "stop": {"angle_deg": 360},
         "integrator": integrator,
+        **space,
     }
     thesis = load_scene(base)
     general = load_scene({**base, "flow": {"oscillation": {"amplitude": 0.0, "frequency": 1.0, "mean": 1.0}}})

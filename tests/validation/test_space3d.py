@@ -241,7 +241,7 @@ def test_the_guard_stops_a_3d_run_that_blows_up():
 def test_fused_multiply_adds_move_the_3d_thesis_fibre_as_without_them():
     """The 3-D thesis step compiles with fused multiply-adds (``fibrerun._jit.fused_kernel``):
     a bent flexible fibre started out of the plane, turning towards the flow, moves as with the
-    same step compiled without them (positions within 1.4e-13 after 40 000 steps), and the two
+    same step compiled without them (positions within 2e-13 after 40 000 steps), and the two
     are not the same code (their bits differ)."""
     scene = load_scene(
         {
