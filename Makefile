@@ -25,9 +25,13 @@ run: $(STAMP)
 reproduce: $(STAMP)
 	$(BIN)/fibrerun campaign $(THESIS_CAMPAIGNS)
 
+# The suite on up to four processes (pytest-xdist), one per core: each compiles or loads the
+# kernels its tests need, through the one on-disk cache.
+PYTEST := $(BIN)/python -m pytest -n auto --maxprocesses=4
+
 ## Lint, format check and type check, then the test suite (the long thesis runs, marked slow, are left to test-slow).
 test: $(STAMP) lint
-	$(BIN)/python -m pytest
+	$(PYTEST)
 
 lint: $(STAMP)
 	$(BIN)/ruff check fibrerun tests benchmarks docs
@@ -35,7 +39,7 @@ lint: $(STAMP)
 	$(BIN)/mypy
 
 test-slow: $(STAMP)
-	$(BIN)/python -m pytest -m slow
+	$(PYTEST) -m slow
 
 ## The thesis reproduced: runs what is not yet computed, then writes reports/thesis.{md,html} and figures.
 report: $(STAMP)
