@@ -276,9 +276,9 @@ def solve_contacts(work, reduced, m, d):
 def make_thesis3d_advance(effects, linear_flow: bool, oscillating: bool):
     """Compile the 3-D thesis-scheme advance kernel for one combination of ``effects`` (an
     ``EffectFlags``: drag, stretching, bending and no_slip act here) and flow (the thesis's
-    U = y, or with ``linear_flow`` any linear flow, modulated in time if ``oscillating``). Same signature and return codes as
-    ``make_implicit_advance``; the state is (N_SPACE, N) (``fibrerun.kernels.layout``), and
-    ``system`` the solve's scratch (``reduced_size``).
+    U = y, or with ``linear_flow`` any linear flow, modulated in time if ``oscillating``).
+    Same signature and return codes as ``make_implicit_advance``; the state is (N_SPACE, N)
+    (``fibrerun.kernels.layout``), and ``system`` the solve's scratch (``reduced_size``).
 
     Products and sums may fuse (``fibrerun._jit.fused_kernel``): 10 % faster here, and a
     test finds the same motion as without, to rounding."""
@@ -360,9 +360,9 @@ def make_thesis3d_advance(effects, linear_flow: bool, oscillating: bool):
                 ax, ay, az = fx[i] - fx[i + 1], fy[i] - fy[i + 1], fz[i] - fz[i + 1]
                 bx, by, bz = tx[i + 1] - tx[i], ty[i + 1] - ty[i], tz[i + 1] - tz[i]
                 if drag:
-                    uf, vf, wf, sx, sy, sz = fluid_and_spin_3d(x[i], y[i], z[i], linear_flow, g)
+                    uf, vf, wf, spin_x, spin_y, spin_z = fluid_and_spin_3d(x[i], y[i], z[i], linear_flow, g)
                     drx, dry, drz = element_drag(u[i], v[i], vz[i], uf, vf, wf, c.drag_t, c.drag_t)
-                    ox, oy, oz = element_drag(wx[i], wy[i], wz[i], sx, sy, sz, c.drag_r, c.drag_r)
+                    ox, oy, oz = element_drag(wx[i], wy[i], wz[i], spin_x, spin_y, spin_z, c.drag_r, c.drag_r)
                     ax, ay, az = ax + drx, ay + dry, az + drz
                     bx, by, bz = bx + ox, by + oy, bz + oz
                 u[i] += ax * c.dt_ctr
