@@ -153,6 +153,16 @@ def _eliminated(d11, d12, d22, y1, y2, c11, c12, c21, c22, p11, p12, p22, inv, z
 
 
 @inlined_kernel
+def _eliminated_downwards(reduced, k, p11, p12, p22, inv, z1, z2):
+    """``_eliminated`` of row k, coupled to the pivot before it by its own C."""
+    return _eliminated(
+        reduced[RD11, k], reduced[RD12, k], reduced[RD22, k], reduced[RY1, k], reduced[RY2, k],
+        reduced[RC11, k], reduced[RC12, k], reduced[RC21, k], reduced[RC22, k],
+        p11, p12, p22, inv, z1, z2,
+    )  # fmt: skip
+
+
+@inlined_kernel
 def _keep_for_substitution(reduced, k, w1, w2, g11, g12, g21, g22):
     """Keep a row's ``w`` and ``G`` (``_eliminated``) where its y and coupling were."""
     reduced[RY1, k], reduced[RY2, k] = w1, w2
@@ -219,11 +229,9 @@ def solve_contacts(work, reduced, m, d):
     for j in range(1, h - p + 1):
         k = 2 * j - 1
         if j < p:  # downwards: coupled to the row before by its C
-            dp11, dp12, dp22, dinv, dy1, dy2, w1, w2, g11, g12, g21, g22 = _eliminated(
-                reduced[RD11, k], reduced[RD12, k], reduced[RD22, k], reduced[RY1, k], reduced[RY2, k],
-                reduced[RC11, k], reduced[RC12, k], reduced[RC21, k], reduced[RC22, k],
-                dp11, dp12, dp22, dinv, dy1, dy2,
-            )  # fmt: skip
+            dp11, dp12, dp22, dinv, dy1, dy2, w1, w2, g11, g12, g21, g22 = _eliminated_downwards(
+                reduced, k, dp11, dp12, dp22, dinv, dy1, dy2
+            )
             if j > 1:
                 _keep_for_substitution(reduced, k - 2, w1, w2, g11, g12, g21, g22)
         k = 2 * (h + 1 - j) - 1  # upwards: coupled to the row after by that row's C^T
@@ -236,11 +244,9 @@ def solve_contacts(work, reduced, m, d):
             _keep_for_substitution(reduced, k + 2, w1, w2, g11, g12, g21, g22)
     # the middle row, both neighbours eliminated (either may be the pivot before the first)
     k = 2 * p - 1
-    q11, q12, q22, _, s1, s2, w1, w2, g11, g12, g21, g22 = _eliminated(
-        reduced[RD11, k], reduced[RD12, k], reduced[RD22, k], reduced[RY1, k], reduced[RY2, k],
-        reduced[RC11, k], reduced[RC12, k], reduced[RC21, k], reduced[RC22, k],
-        dp11, dp12, dp22, dinv, dy1, dy2,
-    )  # fmt: skip
+    q11, q12, q22, _, s1, s2, w1, w2, g11, g12, g21, g22 = _eliminated_downwards(
+        reduced, k, dp11, dp12, dp22, dinv, dy1, dy2
+    )
     if p > 1:
         _keep_for_substitution(reduced, k - 2, w1, w2, g11, g12, g21, g22)
     q11, q12, q22, inv, s1, s2, w1, w2, g11, g12, g21, g22 = _eliminated(
