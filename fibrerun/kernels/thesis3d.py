@@ -94,6 +94,7 @@ from fibrerun.kernels.layout import (
     WX,
     WY,
     WZ,
+    line_padded,
 )
 from fibrerun.kernels.rotation import SERIES_HALF_ANGLE_SQUARED, element_axis, half_turn, half_turn_libm, turned
 from fibrerun.kernels.stepping import RUNNING, after_step, count_quiet_step, flow_now_3d, quiet_step
@@ -106,8 +107,9 @@ N_REDUCED = 9
 
 def reduced_size(elements: int) -> int:
     """Length of ``solve_contacts``'s scratch for a chain of ``elements`` (m = N - 1 contacts):
-    ``N_REDUCED`` rows of N + 1 entries, by contact (entries 0 and m + 1 stay zero)."""
-    return N_REDUCED * (elements + 1)
+    ``N_REDUCED`` rows of N + 1 entries by contact (entries 0 and m + 1 stay zero), each row
+    padded to whole cache lines (``layout.line_padded``)."""
+    return N_REDUCED * line_padded(elements + 1)
 
 
 @inlined_kernel
@@ -170,10 +172,39 @@ def _keep_for_substitution(reduced, k, w1, w2, g11, g12, g21, g22):
 
 
 @inlined_kernel
-def _substituted(reduced, k, j):
-    """Row k's solution from its neighbour j's: ``f_k = w_k - G_k f_j``, in place of w_k."""
-    reduced[RY1, k] -= reduced[RC11, k] * reduced[RY1, j] + reduced[RC12, k] * reduced[RY2, j]
-    reduced[RY2, k] -= reduced[RC21, k] * reduced[RY1, j] + reduced[RC22, k] * reduced[RY2, j]
+def _odd_solved(work, reduced, k, f1, f2):
+    """Odd contact k's impulse f: kept for its neighbours' substitution, and given out."""
+    reduced[RY1, k], reduced[RY2, k] = f1, f2
+    work[B_R1, k], work[B_R2, k] = f1, f2
+
+
+@inlined_kernel
+def _substituted(work, reduced, k, j):
+    """Odd contact k's impulse from its neighbour j's: ``f_k = w_k - G_k f_j`` (w_k and G_k
+    kept by ``_keep_for_substitution``)."""
+    _odd_solved(
+        work, reduced, k,
+        reduced[RY1, k] - (reduced[RC11, k] * reduced[RY1, j] + reduced[RC12, k] * reduced[RY2, j]),
+        reduced[RY2, k] - (reduced[RC21, k] * reduced[RY1, j] + reduced[RC22, k] * reduced[RY2, j]),
+    )  # fmt: skip
+
+
+@inlined_kernel
+def _even_solved(work, reduced, k, inv_d):
+    """Even contact k's impulse from its odd neighbours': ``f_k = (R_k - L_k f_k-1 - L_k+1^T
+    f_k+1) / d`` (``solve_contacts``, step 1)."""
+    y1l, y2l, y1r, y2r = reduced[RY1, k - 1], reduced[RY2, k - 1], reduced[RY1, k + 1], reduced[RY2, k + 1]
+    f1 = (
+        work[B_R1, k]
+        - (work[B_L11, k] * y1l + work[B_L12, k] * y2l)
+        - (work[B_L11, k + 1] * y1r + work[B_L21, k + 1] * y2r)
+    ) * inv_d
+    f2 = (
+        work[B_R2, k]
+        - (work[B_L21, k] * y1l + work[B_L22, k] * y2l)
+        - (work[B_L12, k + 1] * y1r + work[B_L22, k + 1] * y2r)
+    ) * inv_d
+    work[B_R1, k], work[B_R2, k] = f1, f2
 
 
 @inlined_kernel
@@ -181,7 +212,7 @@ def solve_contacts(work, reduced, m, d):
     """Solve the no-slip system of m contacts (entries 1 .. m of the work rows): diagonal
     blocks ``d I``, coupling blocks L_k (B_L11 .. B_L22; contact k to k-1, k >= 2; zero at
     entries 0, 1 and m + 1) and right-hand sides R (B_R1, B_R2; zero at 0 and m + 1); the
-    impulses overwrite R. ``reduced`` is scratch, (N_REDUCED, m + 2) (``reduced_size``).
+    impulses overwrite R. ``reduced`` is scratch, (N_REDUCED, >= m + 2) (``reduced_size``).
 
     One step of odd-even reduction, then twisted block elimination:
 
@@ -194,8 +225,9 @@ def solve_contacts(work, reduced, m, d):
        rows below upwards, in one loop; then the middle solved and the solution substituted
        outwards both ways. The pivots stay in registers; each waits on one division
        (``_eliminated``). Each eliminated row keeps ``P^-1 z`` and ``P^-1 C^T``, so that a
-       step of the substitution waits on two multiply-adds, not on four.
-    3. The odd contacts' impulses and, from them, the even ones (vectorises).
+       step of the substitution waits on two multiply-adds, not on four. As it reaches
+       each odd contact, it forms the even contact it closes off (step 1's f_j), in the
+       time that substitution's steps wait on each other anyway.
 
     The serial part is half as long as the whole system's elimination. No pivoting: the
     system is block diagonally dominant (|d| = 2/C_tr + 2/C_rot, each coupling block's norm
@@ -254,28 +286,18 @@ def solve_contacts(work, reduced, m, d):
     )
     if p < h:
         _keep_for_substitution(reduced, k + 2, w1, w2, g11, g12, g21, g22)
-    reduced[RY1, k], reduced[RY2, k] = (q22 * s1 - q12 * s2) * inv, (q11 * s2 - q12 * s1) * inv
+    _odd_solved(work, reduced, k, (q22 * s1 - q12 * s2) * inv, (q11 * s2 - q12 * s1) * inv)
+    # outwards both ways: each odd contact, then the even one it closes off
     for j in range(1, h - p + 1):
         k = 2 * (p - j) - 1
         if k >= 1:
-            _substituted(reduced, k, k + 2)
+            _substituted(work, reduced, k, k + 2)
+            _even_solved(work, reduced, k + 1, inv_d)
         k = 2 * (p + j) - 1
-        _substituted(reduced, k, k - 2)
-    # the odd contacts' impulses, and the even ones' from theirs (selects: the loop vectorises)
-    for k in range(1, m + 1):
-        odd = k % 2 == 1
-        f1 = (
-            work[B_R1, k]
-            - (work[B_L11, k] * reduced[RY1, k - 1] + work[B_L12, k] * reduced[RY2, k - 1])
-            - (work[B_L11, k + 1] * reduced[RY1, k + 1] + work[B_L21, k + 1] * reduced[RY2, k + 1])
-        ) * inv_d
-        f2 = (
-            work[B_R2, k]
-            - (work[B_L21, k] * reduced[RY1, k - 1] + work[B_L22, k] * reduced[RY2, k - 1])
-            - (work[B_L12, k + 1] * reduced[RY1, k + 1] + work[B_L22, k + 1] * reduced[RY2, k + 1])
-        ) * inv_d
-        work[B_R1, k] = reduced[RY1, k] if odd else f1
-        work[B_R2, k] = reduced[RY2, k] if odd else f2
+        _substituted(work, reduced, k, k - 2)
+        _even_solved(work, reduced, k - 1, inv_d)
+    if m % 2 == 0:  # the last contact is even, and its neighbour after it is none
+        _even_solved(work, reduced, m, inv_d)
 
 
 @functools.cache
