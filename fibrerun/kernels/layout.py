@@ -6,6 +6,16 @@ velocities u, v and angular velocities w, in a_o and t* = tG. The thesis scheme'
 keep B fibres lane-minor in one arena of (N_ROWS, (N + 1) B) rows (``fibrerun.kernels.thesis``).
 """
 
+LINE = 8
+"""float64 per 64-byte cache line."""
+
+
+def line_padded(entries: int) -> int:
+    """``entries`` rounded up to whole cache lines: in an array that starts on a line, every
+    row of that width then starts on one too, and no vector load of a row straddles two."""
+    return -(-entries // LINE) * LINE
+
+
 # Rows of the state (N_STATE, N), of one fibre or of B fibres lane-minor.
 X, Y, THETA, U, V, W = range(6)
 N_STATE = 6

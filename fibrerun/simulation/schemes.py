@@ -38,6 +38,7 @@ from fibrerun.kernels.layout import (
     INV_CTR,
     KG,
     LANE_BLOCK,
+    LINE,
     N_BODY,
     N_BODY_3D,
     N_COEF,
@@ -66,6 +67,7 @@ from fibrerun.kernels.layout import (
     THETA,
     X,
     Y,
+    line_padded,
 )
 from fibrerun.kernels.orientation import boundary_direction
 from fibrerun.kernels.rigid import make_rigid_advance
@@ -117,6 +119,7 @@ def fibre_arrays(
     state, alpha, npi = resolved.initial_state()
     state = _aligned(state)
     ks, kb = resolved.bond_constants()
+    width = line_padded(max(n + 1, N_BODY_3D + 1))  # each work row starts on a cache line
     orient = np.array([state[X, -1] - state[X, 0], state[Y, -1] - state[Y, 0], 0.0, resolved.dt, resolved.dt])
     counters = np.zeros(N_COUNTERS, dtype=np.int64)
     counters[QUARTERS] = math.floor(resolved.scene.start.tilt / 90.0)
@@ -130,7 +133,7 @@ def fibre_arrays(
         kb,
         alpha,
         npi,
-        _aligned(np.zeros((max(N_WORK, N_WORK_3D), max(n + 1, N_BODY_3D + 1)))),
+        _aligned_zeros(max(N_WORK, N_WORK_3D) * width).reshape(-1, width),
         np.zeros(1) if system is None else _aligned(system),
         resolved.step_constants(),
         orient,
@@ -299,8 +302,8 @@ def _aligned_zeros(count: int) -> np.ndarray:
     every row and every lane-shifted view then starts on one too, so no vector load of a
     block straddles two lines (malloc aligns to 16 bytes only, which made the batch's speed
     differ from one process to the next by up to 25 %)."""
-    buffer = np.zeros(count + 8)
-    start = (-buffer.ctypes.data % 64) // 8
+    buffer = np.zeros(count + LINE)
+    start = (-buffer.ctypes.data % (8 * LINE)) // 8
     return buffer[start : start + count]
 
 

@@ -10,6 +10,7 @@ from hypothesis import strategies as st
 
 from fibrerun import StabilityWarning, load_scene, run_scene
 from fibrerun.kernels.layout import THETA, U, V, W, X, Y
+from fibrerun.kernels.thesis3d import N_REDUCED
 from fibrerun.simulation import Stepper
 
 from ..conftest import TRIAL_1B, merged
@@ -103,10 +104,14 @@ def test_runs_are_bit_for_bit_reproducible_and_type_stable():
 @pytest.mark.parametrize("extra", [{"space": "3d"}, {"integrator": {"scheme": "li-bdf2", "dt": 0.01}}])
 def test_a_one_fibre_kernel_steps_arrays_that_start_on_a_cache_line(extra):
     """Where malloc puts them changed the 3-D step's speed by up to 5 %; aligned, it does not
-    depend on the run (the planar batch's arena is aligned alike)."""
+    depend on the run (the planar batch's arena is aligned alike). Every work row starts on a
+    line too, and so does every row of the 3-D solve's scratch."""
     args = Stepper(load_scene({**merged(TRIAL_1B, stop={"t_end": 1.0}), **extra})).lanes.args
     for array in (args.state, args.work, args.system):
         assert array.ctypes.data % 64 == 0
+    assert args.work.strides[0] % 64 == 0
+    if extra.get("space") == "3d":
+        assert args.system.size // N_REDUCED % 8 == 0
 
 
 def test_a_blow_up_is_a_recorded_divergence():
