@@ -30,6 +30,9 @@ SERIES_SIN_SQUARED = 1.0e-2
 the series of asin(s) / s to s^16 (the next term is below 1e-20 relative); above it, from
 atan2."""
 
+SERIES_COS = math.sqrt(1.0 - SERIES_SIN_SQUARED)
+"""The same bound on the cosine of the angle between two unit axes: sin^2 = 1 - cos^2."""
+
 
 @inlined_kernel
 def _cross_dot(lx, ly, lz, rx, ry, rz):
@@ -38,9 +41,11 @@ def _cross_dot(lx, ly, lz, rx, ry, rz):
 
 @inlined_kernel
 def bent_within_series(lx, ly, lz, rx, ry, rz):
-    """Whether a bond's bending angle is small enough for ``bending_torque_series``."""
-    cx, cy, cz, co = _cross_dot(lx, ly, lz, rx, ry, rz)
-    return co > 0.0 and cx * cx + cy * cy + cz * cz < SERIES_SIN_SQUARED
+    """Whether a bond's bending angle is small enough for ``bending_torque_series``: from the
+    dot product of its unit axes alone (``SERIES_COS``; 3 operations where the cross product
+    and its square took 12). Near the bound the two ways differ at rounding, where both
+    formulas hold to it."""
+    return lx * rx + ly * ry + lz * rz > SERIES_COS
 
 
 @inlined_kernel

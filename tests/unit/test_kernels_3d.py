@@ -7,11 +7,11 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 from numba import njit
 
-from fibrerun.kernels.bonds3d import bending_torque_3d, slip_3d, tangent_basis
+from fibrerun.kernels.bonds3d import SERIES_SIN_SQUARED, bending_torque_3d, bent_within_series, slip_3d, tangent_basis
 from fibrerun.kernels.layout import (
     B_L11,
     B_L12,
@@ -44,6 +44,11 @@ def _torque(kb, lv, rv):
 
 
 @njit
+def _bent_within(lv, rv):
+    return bent_within_series(lv[0], lv[1], lv[2], rv[0], rv[1], rv[2])
+
+
+@njit
 def _basis(n):
     return tangent_basis(n[0], n[1], n[2])
 
@@ -71,6 +76,19 @@ def test_bending_torque_is_k_b_angle_about_the_cross_product(left, right, scale)
     angle = math.atan2(np.linalg.norm(cross), lv @ rv)
     expected = 2.5 * angle * cross / np.linalg.norm(cross) if np.linalg.norm(cross) > 0 else np.zeros(3)
     np.testing.assert_allclose(_torque(2.5, lv, rv), expected, rtol=1e-12, atol=1e-15)
+
+
+@settings(max_examples=300, deadline=None)
+@given(unit, st.floats(0.0, math.pi))
+def test_the_series_is_chosen_by_the_sine_of_the_bending_angle(axis, angle):
+    """The choice from the axes' dot product alone is the documented one, sin^2 < 0.01 below
+    90 degrees, for unit axes at any angle off the bound."""
+    lv = _unit(axis)
+    other = _unit(np.cross(lv, [0.3, -0.5, 0.8]))
+    rv = lv * math.cos(angle) + other * math.sin(angle)
+    s2 = float(np.sum(np.cross(lv, rv) ** 2))
+    assume(abs(s2 - SERIES_SIN_SQUARED) > 1e-12)
+    assert _bent_within(lv, rv) == (lv @ rv > 0.0 and s2 < SERIES_SIN_SQUARED)
 
 
 def test_bending_torque_in_the_plane_is_the_thesis_torque():
