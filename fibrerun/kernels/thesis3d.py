@@ -113,21 +113,21 @@ def reduced_size(elements: int) -> int:
 
 
 @inlined_kernel
-def _reduced_row(a11, a12, a21, a22, b11, b12, b21, b22, f11, f12, f21, f22, q1, q2, s1, s2, t1, t2, d, inv_d):
-    """Odd contact k's row once its even neighbours are eliminated, from L_k = a, L_k+1 = b,
-    L_k-1 = f and R_k-1 = q, R_k = s, R_k+1 = t: the diagonal
-    ``D = d I - (L_k L_k^T + L_k+1^T L_k+1) / d`` (symmetric), the coupling
-    ``C = -L_k L_k-1 / d`` to odd contact k - 2 and ``R_k - (L_k R_k-1 + L_k+1^T R_k+1) / d``."""
+def _reduced_row(a11, a12, a21, a22, b11, b12, b21, b22, f11, f12, f21, f22, q1, q2, s1, s2, t1, t2):
+    """Odd contact k's row once its even neighbours are eliminated (``solve_contacts``), from
+    A_k = a, A_k+1 = b, A_k-1 = f and b_k-1 = q, b_k = s, b_k+1 = t: the diagonal
+    ``D = I - A_k A_k^T - A_k+1^T A_k+1`` (symmetric), the coupling ``C = -A_k A_k-1`` to odd
+    contact k - 2 and the right-hand side ``b_k - A_k b_k-1 - A_k+1^T b_k+1``."""
     return (
-        d - (a11 * a11 + a12 * a12 + b11 * b11 + b21 * b21) * inv_d,
-        -(a11 * a21 + a12 * a22 + b11 * b12 + b21 * b22) * inv_d,
-        d - (a21 * a21 + a22 * a22 + b12 * b12 + b22 * b22) * inv_d,
-        -(a11 * f11 + a12 * f21) * inv_d,
-        -(a11 * f12 + a12 * f22) * inv_d,
-        -(a21 * f11 + a22 * f21) * inv_d,
-        -(a21 * f12 + a22 * f22) * inv_d,
-        s1 - (a11 * q1 + a12 * q2 + b11 * t1 + b21 * t2) * inv_d,
-        s2 - (a21 * q1 + a22 * q2 + b12 * t1 + b22 * t2) * inv_d,
+        1.0 - (a11 * a11 + a12 * a12 + b11 * b11 + b21 * b21),
+        -(a11 * a21 + a12 * a22 + b11 * b12 + b21 * b22),
+        1.0 - (a21 * a21 + a22 * a22 + b12 * b12 + b22 * b22),
+        -(a11 * f11 + a12 * f21),
+        -(a11 * f12 + a12 * f22),
+        -(a21 * f11 + a22 * f21),
+        -(a21 * f12 + a22 * f22),
+        s1 - (a11 * q1 + a12 * q2 + b11 * t1 + b21 * t2),
+        s2 - (a21 * q1 + a22 * q2 + b12 * t1 + b22 * t2),
     )
 
 
@@ -190,34 +190,33 @@ def _substituted(work, reduced, k, j):
 
 
 @inlined_kernel
-def _even_solved(work, reduced, k, inv_d):
-    """Even contact k's impulse from its odd neighbours': ``f_k = (R_k - L_k f_k-1 - L_k+1^T
-    f_k+1) / d`` (``solve_contacts``, step 1)."""
+def _even_solved(work, reduced, k):
+    """Even contact k's impulse from its odd neighbours': ``f_k = b_k - A_k f_k-1 - A_k+1^T
+    f_k+1`` (``solve_contacts``, step 1)."""
     y1l, y2l, y1r, y2r = reduced[RY1, k - 1], reduced[RY2, k - 1], reduced[RY1, k + 1], reduced[RY2, k + 1]
     f1 = (
         work[B_R1, k]
         - (work[B_L11, k] * y1l + work[B_L12, k] * y2l)
         - (work[B_L11, k + 1] * y1r + work[B_L21, k + 1] * y2r)
-    ) * inv_d
+    )
     f2 = (
         work[B_R2, k]
         - (work[B_L21, k] * y1l + work[B_L22, k] * y2l)
         - (work[B_L12, k + 1] * y1r + work[B_L22, k + 1] * y2r)
-    ) * inv_d
+    )
     work[B_R1, k], work[B_R2, k] = f1, f2
 
 
 @inlined_kernel
-def solve_contacts(work, reduced, m, d):
-    """Solve the no-slip system of m contacts (entries 1 .. m of the work rows): diagonal
-    blocks ``d I``, coupling blocks L_k (B_L11 .. B_L22; contact k to k-1, k >= 2; zero at
-    entries 0, 1 and m + 1) and right-hand sides R (B_R1, B_R2; zero at 0 and m + 1); the
-    impulses overwrite R. ``reduced`` is scratch, (N_REDUCED, >= m + 2) (``reduced_size``).
+def solve_contacts(work, reduced, m):
+    """Solve the no-slip system of m contacts divided by its diagonal blocks d I (entries
+    1 .. m of the work rows): unit diagonal, coupling blocks A_k = L_k / d (B_L11 .. B_L22;
+    contact k to k-1, k >= 2; zero at entries 0, 1 and m + 1) and right-hand sides
+    b = R / d (B_R1, B_R2; zero at 0 and m + 1); the impulses overwrite b. ``reduced`` is scratch, (N_REDUCED, >= m + 2) (``reduced_size``).
 
     One step of odd-even reduction, then twisted block elimination:
 
-    1. The even contacts' rows give ``f_j = (R_j - L_j f_j-1 - L_j+1^T f_j+1) / d`` (their
-       diagonal is d I). Put into the odd contacts' rows they leave a block-tridiagonal
+    1. The even contacts' rows give ``f_j = b_j - A_j f_j-1 - A_j+1^T f_j+1``. Put into the odd contacts' rows they leave a block-tridiagonal
        system half as long (``_reduced_row``). The loop forms that row for every contact
        (the even ones' go unused), so that it runs contiguous and vectorises.
     2. That system by twisted elimination, as the planar solver
@@ -230,13 +229,12 @@ def solve_contacts(work, reduced, m, d):
        time that substitution's steps wait on each other anyway.
 
     The serial part is half as long as the whole system's elimination. No pivoting: the
-    system is block diagonally dominant (|d| = 2/C_tr + 2/C_rot, each coupling block's norm
-    at most 1/C_tr + 1/C_rot), and the reduction keeps it so.
+    system is block diagonally dominant (each coupling block's norm at most
+    (1/C_tr + 1/C_rot) / |d| = 1/2), and the reduction keeps it so.
 
     It takes two arrays and indexes them, making no views: an inlined call counts a
     reference up and down for each array it takes or makes, unless its body is simple
     enough to prove the pair useless (``stepping.quiet_step``)."""
-    inv_d = 1.0 / d
     # every contact's row as if its neighbours were eliminated: twice the arithmetic needed,
     # in a loop that vectorises (only the odd contacts' are used)
     for k in range(1, m + 1):
@@ -249,7 +247,6 @@ def solve_contacts(work, reduced, m, d):
             work[B_L11, k + 1], work[B_L12, k + 1], work[B_L21, k + 1], work[B_L22, k + 1],
             work[B_L11, k - 1], work[B_L12, k - 1], work[B_L21, k - 1], work[B_L22, k - 1],
             work[B_R1, k - 1], work[B_R2, k - 1], work[B_R1, k], work[B_R2, k], work[B_R1, k + 1], work[B_R2, k + 1],
-            d, inv_d,
         )  # fmt: skip
     h = (m + 1) // 2  # the reduced system's row r is contact 2 r - 1
     p = (h + 1) // 2
@@ -292,12 +289,12 @@ def solve_contacts(work, reduced, m, d):
         k = 2 * (p - j) - 1
         if k >= 1:
             _substituted(work, reduced, k, k + 2)
-            _even_solved(work, reduced, k + 1, inv_d)
+            _even_solved(work, reduced, k + 1)
         k = 2 * (p + j) - 1
         _substituted(work, reduced, k, k - 2)
-        _even_solved(work, reduced, k - 1, inv_d)
+        _even_solved(work, reduced, k - 1)
     if m % 2 == 0:  # the last contact is even, and its neighbour after it is none
-        _even_solved(work, reduced, m, inv_d)
+        _even_solved(work, reduced, m)
 
 
 @functools.cache
@@ -349,7 +346,8 @@ def make_thesis3d_advance(effects, linear_flow: bool, oscillating: bool):
         wx0, wy0, wz0 = work[E_WX0], work[E_WY0], work[E_WZ0]
         dt = c.dt
         half_dt = 0.5 * dt
-        diag = -2.0 * c.inv_ctr - 2.0 * c.inv_crot
+        inv_d = 1.0 / (-2.0 * c.inv_ctr - 2.0 * c.inv_crot)  # the no-slip system's diagonal d
+        a_tr, a_rot = c.inv_ctr * inv_d, c.inv_crot * inv_d
         for _ in range(n_steps):
             g = flow_now_3d(c, counters[STEPS] * dt, oscillating)
             if bending:
@@ -405,15 +403,16 @@ def make_thesis3d_advance(effects, linear_flow: bool, oscillating: bool):
                         u[k - 1], v[k - 1], vz[k - 1], wx[k - 1], wy[k - 1], wz[k - 1],
                         u[k], v[k], vz[k], wx[k], wy[k], wz[k], nx[k], ny[k], nz[k],
                     )  # fmt: skip
-                    r1[k] = -(t1x[k] * sx + t1y[k] * sy + t1z[k] * sz)
-                    r2[k] = -(t2x[k] * sx + t2y[k] * sy + t2z[k] * sz)
-                    # to the contact before; contact 1's is 0, as its basis row 0 holds zeros
+                    # the system divided by d (solve_contacts): b = R / d and A = L / d, L to
+                    # the contact before; contact 1's is 0, as its basis row 0 holds zeros
+                    r1[k] = -(t1x[k] * sx + t1y[k] * sy + t1z[k] * sz) * inv_d
+                    r2[k] = -(t2x[k] * sx + t2y[k] * sy + t2z[k] * sz) * inv_d
                     l11[k], l12[k], l21[k], l22[k] = contact_coupling(
                         t1x[k], t1y[k], t1z[k], t2x[k], t2y[k], t2z[k],
                         t1x[k - 1], t1y[k - 1], t1z[k - 1], t2x[k - 1], t2y[k - 1], t2z[k - 1],
-                        c.inv_ctr, c.inv_crot,
+                        a_tr, a_rot,
                     )  # fmt: skip
-                solve_contacts(work, reduced, n - 1, diag)
+                solve_contacts(work, reduced, n - 1)
             large = 0  # elements whose half turn this step is beyond the series
             for i in range(n):
                 if no_slip:  # the impulses of the contacts before (0) and after (1) the element

@@ -135,6 +135,8 @@ def test_a_turn_is_a_rotation_by_the_rotation_vector(axis, spin, angle):
 
 @pytest.mark.parametrize("m", [*range(1, 13), 40, 41])
 def test_block_solve_matches_a_dense_solve(m):
+    """The no-slip system (diagonal d I, coupling blocks as large as they can be) against
+    NumPy's dense solve; the kernel takes it divided by d."""
     rng = np.random.default_rng(m)
     work = np.zeros((N_WORK_3D, m + 2))
     d = -(2 / 0.7 + 2 / 0.4)
@@ -143,12 +145,12 @@ def test_block_solve_matches_a_dense_solve(m):
         dense[2 * k - 2 : 2 * k, 2 * k - 2 : 2 * k] = d * np.eye(2)
         if k >= 2:
             block = rng.uniform(-1, 1, (2, 2)) * (1 / 0.7 + 1 / 0.4) / 2
-            work[[B_L11, B_L12, B_L21, B_L22], k] = block.ravel()
+            work[[B_L11, B_L12, B_L21, B_L22], k] = block.ravel() / d
             dense[2 * k - 2 : 2 * k, 2 * k - 4 : 2 * k - 2] = block
             dense[2 * k - 4 : 2 * k - 2, 2 * k - 2 : 2 * k] = block.T
     rhs = rng.normal(size=2 * m)
-    work[B_R1, 1 : m + 1], work[B_R2, 1 : m + 1] = rhs[0::2], rhs[1::2]
-    solve_contacts(work, np.zeros(reduced_size(m + 1)).reshape((N_REDUCED, -1)), m, d)
+    work[B_R1, 1 : m + 1], work[B_R2, 1 : m + 1] = rhs[0::2] / d, rhs[1::2] / d
+    solve_contacts(work, np.zeros(reduced_size(m + 1)).reshape((N_REDUCED, -1)), m)
     solution = np.linalg.solve(dense, rhs)
     np.testing.assert_allclose(work[B_R1, 1 : m + 1], solution[0::2], rtol=1e-12, atol=1e-14)
     np.testing.assert_allclose(work[B_R2, 1 : m + 1], solution[1::2], rtol=1e-12, atol=1e-14)
