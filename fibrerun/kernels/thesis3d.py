@@ -19,15 +19,17 @@ thesis's printed tridiagonal routine too: the 3-D scheme takes neither. A fibre 
 and flow keep it in the x-y plane stays in it to the last bit (every out-of-plane term is a
 product with a zero), and its motion is the planar kernel's to rounding. One fibre of any N.
 
-Per element-step it costs 2.0 to 2.2 times the planar kernel (``benchmarks/bench_space.py``;
-its no-slip part 1.8 to 2.2 times the planar one's, the rest 1.8 to 2.7 times). The step
-does three to four times the planar step's arithmetic (six degrees of freedom, 2 x 2 blocks,
-quaternions); what brings the ratio down: no reference counting of a quiet step
-(``stepping.quiet_step``), the reduced solve and its substitution from kept ``P^-1 z`` and
-``P^-1 C^T``, bending without divisions, a tangent basis without a square root, the
-impulses formed where they act, the thesis's shear as its own code (as in the plane),
-fused multiply-adds, one vector per loop iteration (``Thesis3DScheme.vectorisation``), and
-arrays that start on a cache line.
+Per element-step it costs 1.8 to 2.0 times the planar kernel while the VM runs at its usual
+speed (``benchmarks/bench_space.py``; its no-slip part 1.6 to 2.0 times the planar one's, the
+rest 2.0 to 2.5 times), and 2.0 to 2.4 times in the VM's slow phases (the planar step at 13
+to 20 ns instead of 10). The step does three to four times the planar step's arithmetic (six
+degrees of freedom, 2 x 2 blocks, quaternions); what brings the ratio down: no reference
+counting of a quiet step (``stepping.quiet_step``), the reduced solve, divided by its
+diagonal, with its substitution from kept ``P^-1 z`` and ``P^-1 C^T`` forming the even
+contacts as it goes, bending without divisions and its series chosen from a dot product, a
+tangent basis without a square root, the impulses formed where they act, the thesis's shear
+as its own code (as in the plane), fused multiply-adds, one vector per loop iteration
+(``Thesis3DScheme.vectorisation``), and arrays and rows that start on a cache line.
 """
 
 from __future__ import annotations
