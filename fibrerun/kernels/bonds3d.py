@@ -41,10 +41,10 @@ def _cross_dot(lx, ly, lz, rx, ry, rz):
 
 @inlined_kernel
 def bent_within_series(lx, ly, lz, rx, ry, rz):
-    """Whether a bond's bending angle is small enough for ``bending_torque_series``: from the
-    dot product of its unit axes alone (``SERIES_COS``; 3 operations where the cross product
-    and its square took 12). Near the bound the two ways differ at rounding, where both
-    formulas hold to it."""
+    """Whether a bond's bending angle is small enough for ``bending_torque_series``, from the
+    dot product of its unit axes alone (``SERIES_COS``): 3 operations, not the cross
+    product's 12. Near the bound it and sin^2 < 0.01 differ at rounding, where both formulas
+    hold to it."""
     return lx * rx + ly * ry + lz * rz > SERIES_COS
 
 
@@ -116,8 +116,8 @@ def impulse_3d(f1, f2, t1x, t1y, t1z, t2x, t2y, t2z):
 @inlined_kernel
 def contact_coupling(a1x, a1y, a1z, a2x, a2y, a2z, b1x, b1y, b1z, b2x, b2y, b2z, inv_ctr, inv_crot):
     """The no-slip system's block between contact k (tangents a) and contact k-1 (tangents
-    b): ``M / C_tr - K / C_rot`` (see the module), as (B11, B12, B21, B22); scaled, with
-    ``inv_ctr`` and ``inv_crot`` so."""
+    b): ``M / C_tr - K / C_rot`` (see the module), as (B11, B12, B21, B22); with
+    ``inv_ctr = 1 / (C_tr d)`` and ``inv_crot = 1 / (C_rot d)``, the block divided by d."""
     m11 = a1x * b1x + a1y * b1y + a1z * b1z
     m12 = a1x * b2x + a1y * b2y + a1z * b2z
     m21 = a2x * b1x + a2y * b1y + a2z * b1z

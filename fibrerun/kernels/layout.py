@@ -36,7 +36,7 @@ N_BOND = 4
 NX, NY, LENGTH, FX, FY, TB, FT, TG, SUB, DIAG, U0, V0, W0 = range(13)
 N_WORK = 13
 
-# The implicit schemes' use of the same work rows (N_WORK, N + 1): bond frames at the
+# The implicit schemes' use of the same work rows (N_WORK, >= N + 1): bond frames at the
 # predicted positions r*, the predicted end-of-step positions, r* itself, and the bond frames
 # of the end-of-step positions, about which the no-slip condition is linearised.
 LI_NX, LI_NY, LI_LENGTH, LI_PX, LI_PY, LI_XS, LI_YS, LI_THS, LI_CX, LI_CY, LI_CLEN = range(11)
@@ -82,10 +82,11 @@ N_ORIENT = 5
 PX, PY, PZ, QW, QX, QY, QZ, VX, VY, VZ, WX, WY, WZ = range(13)
 N_SPACE = 13
 
-# The 3-D thesis scheme's work rows (N_WORK_3D, N + 1), padded by bond: normals, spring force
-# vectors, bending torques, the contact's tangent basis (t1, t2), the no-slip system's
-# coupling blocks to the previous contact, right-hand side (then the impulses' components);
-# by element: axes and the velocities at the start of the step.
+# The 3-D thesis scheme's work rows (N_WORK_3D, >= N + 1; ``line_padded``), padded by bond:
+# normals, spring force vectors, bending torques, the contact's tangent basis (t1, t2), the
+# no-slip system divided by its diagonal (``thesis3d.solve_contacts``): coupling blocks to
+# the previous contact and right-hand side (then the impulses' components); by element: axes
+# and the velocities at the start of the step.
 (B_NX, B_NY, B_NZ, B_FX, B_FY, B_FZ, B_TX, B_TY, B_TZ) = range(9)
 (B_T1X, B_T1Y, B_T1Z, B_T2X, B_T2Y, B_T2Z) = range(9, 15)
 (B_L11, B_L12, B_L21, B_L22, B_R1, B_R2) = range(15, 21)
@@ -97,7 +98,7 @@ N_WORK_3D = 30
 BXC, BYC, BZC, BPX, BPY, BPZ, BUC, BVC, BWC, BOX, BOY, BOZ = range(12)
 N_BODY_3D = 12
 
-# The implicit schemes' work rows in 3-D (N_WORK_3D, N + 1): by element, the predicted r* and
+# The implicit schemes' work rows in 3-D (N_WORK_3D, >= N + 1): by element, the predicted r* and
 # q* and the axes of q*, the predicted end of the step; by bond, the frames at r* and at the
 # end of the step (normal, length, and for the no-slip rows the tangent basis).
 I3_XS, I3_YS, I3_ZS, I3_QW, I3_QX, I3_QY, I3_QZ, I3_DX, I3_DY, I3_DZ, I3_PX, I3_PY, I3_PZ = range(13)

@@ -115,21 +115,22 @@ def reduced_size(elements: int) -> int:
 
 
 @inlined_kernel
-def _reduced_row(a11, a12, a21, a22, b11, b12, b21, b22, f11, f12, f21, f22, q1, q2, s1, s2, t1, t2):
+def _reduced_row(a11, a12, a21, a22, e11, e12, e21, e22, g11, g12, g21, g22, q1, q2, s1, s2, t1, t2):
     """Odd contact k's row once its even neighbours are eliminated (``solve_contacts``), from
-    A_k = a, A_k+1 = b, A_k-1 = f and b_k-1 = q, b_k = s, b_k+1 = t: the diagonal
-    ``D = I - A_k A_k^T - A_k+1^T A_k+1`` (symmetric), the coupling ``C = -A_k A_k-1`` to odd
-    contact k - 2 and the right-hand side ``b_k - A_k b_k-1 - A_k+1^T b_k+1``."""
+    the blocks a = A_k, e = A_k+1, g = A_k-1 and the right-hand sides q = b_k-1, s = b_k,
+    t = b_k+1: the diagonal ``D = I - A_k A_k^T - A_k+1^T A_k+1`` (symmetric), the coupling
+    ``C = -A_k A_k-1`` to odd contact k - 2 and the right-hand side
+    ``b_k - A_k b_k-1 - A_k+1^T b_k+1``."""
     return (
-        1.0 - (a11 * a11 + a12 * a12 + b11 * b11 + b21 * b21),
-        -(a11 * a21 + a12 * a22 + b11 * b12 + b21 * b22),
-        1.0 - (a21 * a21 + a22 * a22 + b12 * b12 + b22 * b22),
-        -(a11 * f11 + a12 * f21),
-        -(a11 * f12 + a12 * f22),
-        -(a21 * f11 + a22 * f21),
-        -(a21 * f12 + a22 * f22),
-        s1 - (a11 * q1 + a12 * q2 + b11 * t1 + b21 * t2),
-        s2 - (a21 * q1 + a22 * q2 + b12 * t1 + b22 * t2),
+        1.0 - (a11 * a11 + a12 * a12 + e11 * e11 + e21 * e21),
+        -(a11 * a21 + a12 * a22 + e11 * e12 + e21 * e22),
+        1.0 - (a21 * a21 + a22 * a22 + e12 * e12 + e22 * e22),
+        -(a11 * g11 + a12 * g21),
+        -(a11 * g12 + a12 * g22),
+        -(a21 * g11 + a22 * g21),
+        -(a21 * g12 + a22 * g22),
+        s1 - (a11 * q1 + a12 * q2 + e11 * t1 + e21 * t2),
+        s2 - (a21 * q1 + a22 * q2 + e12 * t1 + e22 * t2),
     )
 
 
@@ -211,15 +212,17 @@ def _even_solved(work, reduced, k):
 
 @inlined_kernel
 def solve_contacts(work, reduced, m):
-    """Solve the no-slip system of m contacts divided by its diagonal blocks d I (entries
-    1 .. m of the work rows): unit diagonal, coupling blocks A_k = L_k / d (B_L11 .. B_L22;
-    contact k to k-1, k >= 2; zero at entries 0, 1 and m + 1) and right-hand sides
-    b = R / d (B_R1, B_R2; zero at 0 and m + 1); the impulses overwrite b. ``reduced`` is scratch, (N_REDUCED, >= m + 2) (``reduced_size``).
+    """Solve the no-slip system of m >= 1 contacts divided by its diagonal blocks d I
+    (entries 1 .. m of the work rows): unit diagonal, coupling blocks A_k = L_k / d
+    (B_L11 .. B_L22; contact k to k-1, k >= 2; zero at entries 0, 1 and m + 1) and
+    right-hand sides b = R / d (B_R1, B_R2; zero at 0 and m + 1); the impulses overwrite b.
+    ``reduced`` is scratch, (N_REDUCED, >= m + 2) (``reduced_size``).
 
     One step of odd-even reduction, then twisted block elimination:
 
-    1. The even contacts' rows give ``f_j = b_j - A_j f_j-1 - A_j+1^T f_j+1``. Put into the odd contacts' rows they leave a block-tridiagonal
-       system half as long (``_reduced_row``). The loop forms that row for every contact
+    1. The even contacts' rows give ``f_j = b_j - A_j f_j-1 - A_j+1^T f_j+1``. Put into the
+       odd contacts' rows they leave a block-tridiagonal system half as long
+       (``_reduced_row``). The loop forms that row for every contact
        (the even ones' go unused), so that it runs contiguous and vectorises.
     2. That system by twisted elimination, as the planar solver
        (``fibrerun.kernels.tridiagonal``): rows above its middle row eliminated downwards,
@@ -228,7 +231,8 @@ def solve_contacts(work, reduced, m):
        (``_eliminated``). Each eliminated row keeps ``P^-1 z`` and ``P^-1 C^T``, so that a
        step of the substitution waits on two multiply-adds, not on four. As it reaches
        each odd contact, it forms the even contact it closes off (step 1's f_j), in the
-       time that substitution's steps wait on each other anyway.
+       time that substitution's steps wait on each other anyway; the last contact, if
+       even, after it.
 
     The serial part is half as long as the whole system's elimination. No pivoting: the
     system is block diagonally dominant (each coupling block's norm at most
@@ -253,7 +257,7 @@ def solve_contacts(work, reduced, m):
     h = (m + 1) // 2  # the reduced system's row r is contact 2 r - 1
     p = (h + 1) // 2
     # each sweep's last pivot P, 1 / det(P) and y; before its first row, a pivot I coupled by
-    # C = 0 (contact 1 has no L_1, and row h no row below)
+    # C = 0 (contact 1 has no A_1, and row h no row below)
     dp11, dp12, dp22, dinv, dy1, dy2 = 1.0, 0.0, 1.0, 1.0, 0.0, 0.0
     up11, up12, up22, uinv, uy1, uy2 = 1.0, 0.0, 1.0, 1.0, 0.0, 0.0
     uc11, uc12, uc21, uc22 = 0.0, 0.0, 0.0, 0.0
@@ -348,7 +352,7 @@ def make_thesis3d_advance(effects, linear_flow: bool, oscillating: bool):
         wx0, wy0, wz0 = work[E_WX0], work[E_WY0], work[E_WZ0]
         dt = c.dt
         half_dt = 0.5 * dt
-        inv_d = 1.0 / (-2.0 * c.inv_ctr - 2.0 * c.inv_crot)  # the no-slip system's diagonal d
+        inv_d = 1.0 / (-2.0 * c.inv_ctr - 2.0 * c.inv_crot)  # 1 / d, d the no-slip system's diagonal
         a_tr, a_rot = c.inv_ctr * inv_d, c.inv_crot * inv_d
         for _ in range(n_steps):
             g = flow_now_3d(c, counters[STEPS] * dt, oscillating)
