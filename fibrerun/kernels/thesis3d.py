@@ -115,12 +115,23 @@ def reduced_size(elements: int) -> int:
 
 
 @inlined_kernel
+def _less_neighbours(s1, s2, a11, a12, a21, a22, e11, e12, e21, e22, q1, q2, t1, t2):
+    """``s - A q - E^T t``: a contact's right-hand side s less its couplings A = A_k to the
+    contact before, at q, and E = A_k+1 to the one after, at t."""
+    return (
+        s1 - (a11 * q1 + a12 * q2 + e11 * t1 + e21 * t2),
+        s2 - (a21 * q1 + a22 * q2 + e12 * t1 + e22 * t2),
+    )
+
+
+@inlined_kernel
 def _reduced_row(a11, a12, a21, a22, e11, e12, e21, e22, g11, g12, g21, g22, q1, q2, s1, s2, t1, t2):
     """Odd contact k's row once its even neighbours are eliminated (``solve_contacts``), from
     the blocks a = A_k, e = A_k+1, g = A_k-1 and the right-hand sides q = b_k-1, s = b_k,
     t = b_k+1: the diagonal ``D = I - A_k A_k^T - A_k+1^T A_k+1`` (symmetric), the coupling
     ``C = -A_k A_k-1`` to odd contact k - 2 and the right-hand side
     ``b_k - A_k b_k-1 - A_k+1^T b_k+1``."""
+    y1, y2 = _less_neighbours(s1, s2, a11, a12, a21, a22, e11, e12, e21, e22, q1, q2, t1, t2)
     return (
         1.0 - (a11 * a11 + a12 * a12 + e11 * e11 + e21 * e21),
         -(a11 * a21 + a12 * a22 + e11 * e12 + e21 * e22),
@@ -129,8 +140,8 @@ def _reduced_row(a11, a12, a21, a22, e11, e12, e21, e22, g11, g12, g21, g22, q1,
         -(a11 * g12 + a12 * g22),
         -(a21 * g11 + a22 * g21),
         -(a21 * g12 + a22 * g22),
-        s1 - (a11 * q1 + a12 * q2 + e11 * t1 + e21 * t2),
-        s2 - (a21 * q1 + a22 * q2 + e12 * t1 + e22 * t2),
+        y1,
+        y2,
     )
 
 
@@ -196,18 +207,12 @@ def _substituted(work, reduced, k, j):
 def _even_solved(work, reduced, k):
     """Even contact k's impulse from its odd neighbours': ``f_k = b_k - A_k f_k-1 - A_k+1^T
     f_k+1`` (``solve_contacts``, step 1)."""
-    y1l, y2l, y1r, y2r = reduced[RY1, k - 1], reduced[RY2, k - 1], reduced[RY1, k + 1], reduced[RY2, k + 1]
-    f1 = (
-        work[B_R1, k]
-        - (work[B_L11, k] * y1l + work[B_L12, k] * y2l)
-        - (work[B_L11, k + 1] * y1r + work[B_L21, k + 1] * y2r)
-    )
-    f2 = (
-        work[B_R2, k]
-        - (work[B_L21, k] * y1l + work[B_L22, k] * y2l)
-        - (work[B_L12, k + 1] * y1r + work[B_L22, k + 1] * y2r)
-    )
-    work[B_R1, k], work[B_R2, k] = f1, f2
+    work[B_R1, k], work[B_R2, k] = _less_neighbours(
+        work[B_R1, k], work[B_R2, k],
+        work[B_L11, k], work[B_L12, k], work[B_L21, k], work[B_L22, k],
+        work[B_L11, k + 1], work[B_L12, k + 1], work[B_L21, k + 1], work[B_L22, k + 1],
+        reduced[RY1, k - 1], reduced[RY2, k - 1], reduced[RY1, k + 1], reduced[RY2, k + 1],
+    )  # fmt: skip
 
 
 @inlined_kernel
