@@ -152,10 +152,42 @@ def _job_table(jobs, df=None) -> str:
     return "\n".join(lines)
 
 
+def _ensemble_table(campaign, df) -> str:
+    """One line per ensemble of a campaign with replicates: trial, swept values, replicates run
+    ok, and each result column's mean +- the half-width of its 95 % interval."""
+    from fibrerun.campaigns.ensembles import ensembles
+    from fibrerun.campaigns.spec import REPLICATE
+    from fibrerun.simulation.summary import format_number as _fmt
+
+    boxes = {job.resolved.is_suspension for job in campaign.jobs}
+    columns = [
+        c for c in (_LONE_COLUMNS if False in boxes else ()) + (_BOX_COLUMNS if True in boxes else ()) if c[0] != "+-"
+    ]
+    table = ensembles(campaign, df)
+    fixed = {"trial", "replicates", "ok"}
+    params = [c for c in table.columns if c in {k for j in campaign.jobs for k in j.params if k != REPLICATE}]
+    head = ["trial", "sweep", "ok", *(f"{name} (95 %)" for name, _ in columns)]
+    rows = []
+    for r in table.to_dict("records"):
+        cells = [
+            r["trial"],
+            " ".join(f"{k}={_fmt(r[k])}" for k in params if k not in fixed),
+            f"{r['ok']}/{r['replicates']}",
+        ]
+        for _, key in columns:
+            mean, high = r.get(key, math.nan), r.get(key + "_ci_high", math.nan)
+            interval = f" +- {_fmt(high - mean, 2)}" if math.isfinite(high) else ""
+            cells.append(_fmt(mean, 4) + interval if math.isfinite(mean) else "")
+        rows.append(cells)
+    widths = [max(len(str(x)) for x in col) for col in zip(head, *rows)]
+    return "\n".join("  ".join(str(x).ljust(w) for x, w in zip(line, widths)).rstrip() for line in [head, *rows])
+
+
 def _cmd_campaign(args) -> int:
     import time
 
     from fibrerun.campaigns import ResultStore, load_campaign, run_campaigns
+    from fibrerun.campaigns.ensembles import has_replicates
     from fibrerun.campaigns.store import StoreBusy
     from fibrerun.scenes import SceneError
 
@@ -217,6 +249,9 @@ def _cmd_campaign(args) -> int:
         if len(campaigns) > 1:
             print(f"# {campaign.name}")
         print(_job_table(campaign.jobs, df))
+        if has_replicates(campaign):
+            print(f"ensembles ({store.ensembles_path}):")
+            print(_ensemble_table(campaign, df))
         print(f"results: {store.results_dir}  ({report.skipped} already done, {len(report.statuses)} run)")
         statuses = dict(zip(df["job_id"], df["status"]))
         ok = ok and all(statuses.get(j.id) == "ok" for j in campaign.jobs)

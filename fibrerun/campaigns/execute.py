@@ -36,6 +36,7 @@ from typing import Any
 
 from tqdm import tqdm
 
+from fibrerun.campaigns.ensembles import ensembles, has_replicates
 from fibrerun.campaigns.spec import Campaign, Job
 from fibrerun.campaigns.store import ResultStore, scene_row
 
@@ -354,6 +355,9 @@ def _run_locked(
             owners = grown
     finally:
         cluster.close()
+    for campaign, store in campaigns:
+        if has_replicates(campaign):
+            store.write_ensembles(ensembles(campaign, store.read()))
     return reports
 
 

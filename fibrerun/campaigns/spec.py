@@ -11,11 +11,16 @@ sweep:                        # dotted keys; a list, {range: [start, stop, step]
 sweep_mode: product           # or zip (all sweeps the same length)
 sample: {n: 100, seed: 1, fibre.k_el: {loguniform: [1e3, 1e6]}}   # fibrerun.campaigns.design
 refine: {key: fibre.k_el, range: [1e2, 1e6], by: orbit_class}     # ditto
+replicates: 10                # each job run 10 times, each with its own seeds
 max_jobs: 100000              # the most jobs the file may expand to
 ```
 
 Each trial is crossed with the sweep, the samples and the refinement's first grid; with none of
-them, the base is the one job. A refined campaign grows as its jobs finish
+them, the base is the one job. ``replicates: K`` makes each of those K jobs that differ only in
+the seeds the scene draws from (``fibrerun.physics.capabilities.seed_keys``: a suspension's
+placement), each seed derived from the hash of the job without replicates and the replicate's
+index (``replicate_seed``), so that adding replicates later adds jobs and changes none of the
+earlier ones; ``fibrerun.campaigns.ensembles`` aggregates them. A refined campaign grows as its jobs finish
 (``Campaign.refinement_jobs``). A job's id is
 the hash of its canonical validated scene and the model version, so ``1e-3`` and
 ``0.001`` are the same job. Errors name the campaign file, the line and the key as it
@@ -38,11 +43,24 @@ import numpy as np
 import pandas as pd
 
 from fibrerun.campaigns.design import MAX_JOBS, Refine, parse_refine, parse_sample
-from fibrerun.physics.capabilities import conflict, cost_factor
+from fibrerun.physics.capabilities import conflict, cost_factor, seed_keys
 from fibrerun.scenes.resolve import ResolvedScene, resolve_scene, validate_scene
 from fibrerun.scenes.yamlio import Located, SceneError, load_yaml_file
 
-TOP_KEYS = ("name", "description", "base", "trials", "sweep", "sweep_mode", "sample", "refine", "max_jobs")
+TOP_KEYS = (
+    "name",
+    "description",
+    "base",
+    "trials",
+    "sweep",
+    "sweep_mode",
+    "sample",
+    "refine",
+    "replicates",
+    "max_jobs",
+)
+REPLICATE = "replicate"
+"""The parameter that numbers a job's replicates (0 ... K - 1)."""
 NAME = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_.-]*$")
 
 
@@ -161,6 +179,26 @@ class Campaign:
         return Campaign(f"{self.name}.{scheme}", self.description, self.source, self.text + note, tuple(jobs)), kept
 
 
+def replicate_seed(job_id: str, key: str, replicate: int) -> int:
+    """The seed ``key`` of replicate ``replicate`` of the job ``job_id`` (its hash without
+    replicates): 63 bits of SHA-256 of the three, so replicates never share a stream, and a
+    replicate's seed does not depend on how many there are."""
+    digest = hashlib.sha256(f"{job_id}:{key}:{replicate}".encode()).digest()
+    return int.from_bytes(digest[:8], "big") >> 1
+
+
+def _replicates(located: Located, data: dict, refine: Refine | None) -> int:
+    """The ``replicates:`` count (1 without the key), refused with a key its seeds would override."""
+    count = data.get("replicates", 1)
+    if not (isinstance(count, int) and not isinstance(count, bool) and count >= 1):
+        raise located.error(("replicates",), f"expected a whole number >= 1, got {count!r}")
+    if "replicates" in data and refine is not None:
+        raise located.error(
+            ("replicates",), "refine bisects between single outcomes, and replicates give several: not both"
+        )
+    return count
+
+
 def _sweep_values(located: Located, key: str, spec: Any) -> list:
     path = ("sweep", key)
     if isinstance(spec, list):
@@ -275,9 +313,16 @@ def expand(located: Located) -> Campaign:
         raise located.error(("max_jobs",), f"expected a whole number >= 1, got {limit!r}")
     draws = sample.draws() if sample else [{}]
     grid = refine.grid() if refine else [None]
-    count = len(trial_names) * len(combos) * len(draws) * len(grid)
+    replicates = _replicates(located, data, refine)
+    count = len(trial_names) * len(combos) * len(draws) * len(grid) * replicates
     if count > limit:
-        where = ("sample", "n") if sample else (("refine", "points") if refine else ("sweep",))
+        where = (
+            ("replicates",)
+            if replicates > 1
+            else ("sample", "n")
+            if sample
+            else (("refine", "points") if refine else ("sweep",))
+        )
         raise located.error(where, f"the campaign expands to {count} jobs, above max_jobs = {limit}")
 
     def build(trial: str, params: dict) -> Job:
@@ -298,28 +343,56 @@ def expand(located: Located) -> Campaign:
                 if refine and key == refine.key
                 else ("sample", key)
             )
-            if key == "sample":
+            if key in ("sample", REPLICATE):
                 continue
             _set_dotted(located, scene, key, value, origin)
             path = tuple(key.split("."))
             at.lines[path] = located.lines[origin]
             at.names[path] = ".".join(origin)
         resolved = resolve_scene(validate_scene(at))
+        if REPLICATE in params:
+            resolved = _replicated(at, resolved, params[REPLICATE])
         return Job(id=resolved.hash, trial=trial, params=params, resolved=resolved)
 
+    def _replicated(at: Located, resolved: ResolvedScene, replicate: int) -> ResolvedScene:
+        """The scene ``at`` with each of its seeds set for ``replicate``."""
+        keys = seed_keys(resolved.plan.on)
+        if not keys:
+            raise located.error(
+                ("replicates",),
+                "replicates need a seed source, and this scene draws nothing at random "
+                "(a suspension's placement does): its replicates would all be the same run",
+            )
+        for key in keys:
+            if key in params_keys:
+                raise located.error(("replicates",), f"replicates set {key}: do not sweep or sample it as well")
+            _set_dotted(located, at.data, key, replicate_seed(resolved.hash, key, replicate), ("replicates",))
+            at.lines[tuple(key.split("."))] = located.lines[("replicates",)]
+            at.names[tuple(key.split("."))] = "replicates"
+        return resolve_scene(validate_scene(at))
+
+    params_keys = {*axes, *(sample.distributions if sample else ()), *((refine.key,) if refine else ())}
     jobs: list[Job] = []
     seen: dict[str, str] = {}
     for trial in trial_names:
         for combo in combos:
             for draw in draws:
                 for value in grid:
-                    params = {**dict(zip(axes, combo)), **draw, **({refine.key: value} if refine else {})}
-                    job = build(trial, params)
-                    if job.id in seen:
-                        where = ("sweep",) if params and trial == seen[job.id].split(" ")[0] else ("trials", trial)
-                        raise located.error(where, f"{job.label} is the same scene as {seen[job.id]} (job {job.id})")
-                    seen[job.id] = job.label
-                    jobs.append(job)
+                    for replicate in range(replicates):
+                        params = {
+                            **dict(zip(axes, combo)),
+                            **draw,
+                            **({refine.key: value} if refine else {}),
+                            **({REPLICATE: replicate} if "replicates" in data else {}),
+                        }
+                        job = build(trial, params)
+                        if job.id in seen:
+                            where = ("sweep",) if params and trial == seen[job.id].split(" ")[0] else ("trials", trial)
+                            raise located.error(
+                                where, f"{job.label} is the same scene as {seen[job.id]} (job {job.id})"
+                            )
+                        seen[job.id] = job.label
+                        jobs.append(job)
     return Campaign(name, description, located.source, "", tuple(jobs), refine, build)
 
 
@@ -333,4 +406,4 @@ def load_campaign(path: str | Path) -> Campaign:
     )
 
 
-__all__ = ["Campaign", "Job", "SceneError", "expand", "load_campaign"]
+__all__ = ["REPLICATE", "Campaign", "Job", "SceneError", "expand", "load_campaign", "replicate_seed"]

@@ -5,6 +5,8 @@ Layout of a results folder::
     DIR/results.parquet/<job id>.parquet   a task's rows, one per job (pandas.read_parquet(DIR/results.parquet));
     DIR/results.parquet/<job id>+<k>.parquet   named by its first job, with k more
     DIR/trajectories/<job id>.parquet      recorded frames, where a scene records them
+    DIR/ensembles.parquet                  a campaign with replicates: one row per ensemble
+                                           (``fibrerun.campaigns.ensembles``), rewritten after each run
     DIR/campaign.yaml                      the campaign file as run
 
 A task's rows go to one file (a file's fixed cost, about 5 ms here, once a task rather than
@@ -167,6 +169,14 @@ class ResultStore:
     @property
     def trajectories_dir(self) -> Path:
         return self.root / "trajectories"
+
+    @property
+    def ensembles_path(self) -> Path:
+        return self.root / "ensembles.parquet"
+
+    def write_ensembles(self, table: pd.DataFrame) -> None:
+        """Write the campaign's ensemble table (``fibrerun.campaigns.ensembles``) atomically."""
+        write_parquet_atomic(self.ensembles_path, pa.Table.from_pandas(table, preserve_index=False))
 
     def prepare(self, campaign_text: str) -> None:
         self.results_dir.mkdir(parents=True, exist_ok=True)

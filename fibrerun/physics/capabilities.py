@@ -212,7 +212,8 @@ class Capability:
     ``out_of_plane(section)``, what of it takes a fibre out of the x-y plane, in words;
     ``check(section, scene)``, what else of the scene the row cannot take, as (key, why);
     ``step_bound(section)``, the largest dt its physics allows on any scheme (``dt: auto``
-    takes no more).
+    takes no more). ``seed``: the dotted scene key of the seed its randomness is drawn from,
+    which a campaign's ``replicates:`` sets (``seed_keys``).
     """
 
     name: str
@@ -237,6 +238,7 @@ class Capability:
     out_of_plane: Callable[[Any], str] | None = None
     check: Callable[[Any, Any], tuple[str, str] | None] | None = None
     step_bound: Callable[[Any], float] | None = None
+    seed: str = ""
 
     @property
     def is_effect(self) -> bool:
@@ -409,6 +411,7 @@ CAPABILITIES: tuple[Capability, ...] = (
         switch=False,
         parameters=Suspension,
         check=lambda section, scene: section.refusal(scene),
+        seed="suspension.seed",
     ),
     Capability(
         "elongated",
@@ -591,6 +594,13 @@ def step_bounds(on: Iterable[str], scene: Any) -> dict[str, float]:
     }
 
 
+def seed_keys(on: Iterable[str]) -> tuple[str, ...]:
+    """The dotted scene keys of the seeds the rows ``on`` draw from, in table order (none: the
+    scene has nothing random, and every run of it gives the same numbers)."""
+    names = set(on)
+    return tuple(row.seed for row in CAPABILITIES if row.name in names and row.seed)
+
+
 def explicit_bounds(constants: ElementConstants, on: Iterable[str]) -> dict[str, float]:
     """The thesis scheme's stability bounds on dt, by mode, from the rows that have one."""
     bounds: dict[str, float] = {}
@@ -664,6 +674,7 @@ def table() -> list[dict[str, str]]:
             "r_e": (row.axis_ratio.__doc__ or "") if row.axis_ratio else "-",
             "relaxation time": (row.relaxation_time.__doc__ or "") if row.relaxation_time else "-",
             "scratch": row.scratch or "-",
+            "seed": row.seed or "-",
         }
         for row in CAPABILITIES
     ]
