@@ -360,5 +360,6 @@ def solve_interacting(
     )
     if not solve_dense(a, b):
         return False
-    rhs[:] = b
+    for i in range(rhs.size):  # a loop: a slice copy compiles a shape check and its message
+        rhs[i] = b[i]
     return True
