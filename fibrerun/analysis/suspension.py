@@ -139,9 +139,11 @@ def mean_floc_index(result: SuspensionResult) -> float | None:
 
 
 def orbit_readings(result: SuspensionResult) -> dict[str, float | list[float]]:
-    """Stover et al.'s C_b = C / (1 + C) over fibres and the frames after the transient: its
-    median, and the fractions in ``ORBIT_BINS`` equal bins of [0, 1]."""
-    c = np.concatenate([orbit_constants(frame, result.resolved.axis_ratio) for frame in _frames_after(result)])
+    """Stover et al.'s C_b = C / (1 + C) over fibres and the frames after the transient (each
+    fibre's C for its own r_e): its median, and the fractions in ``ORBIT_BINS`` equal bins of [0, 1]."""
+    members = result.resolved.members
+    ratios = [m.axis_ratio for m in members] if members else result.resolved.axis_ratio
+    c = np.concatenate([orbit_constants(frame, ratios) for frame in _frames_after(result)])
     c_b = np.where(np.isinf(c), 1.0, c / (1.0 + c))
     counts, _ = np.histogram(c_b, bins=ORBIT_BINS, range=(0.0, 1.0))
     return {"orbit_constant_median": float(np.median(c_b)), "orbit_constant_distribution": list(counts / c_b.size)}
@@ -150,7 +152,7 @@ def orbit_readings(result: SuspensionResult) -> dict[str, float | list[float]]:
 def shape_readings(result: SuspensionResult) -> dict[str, float | int | None]:
     """The fibres' periods and deflections (the ``TG_*`` and ``deflection_*`` keys)."""
     periods = fibre_periods(result.frames)
-    deflections = fibre_deflections(result.frames, result.resolved.fibre_length)
+    deflections = fibre_deflections(result.frames, result.resolved.element_length)
     after = np.unique(result.frames["t"].to_numpy()) >= result.summary["averaged_from"]
     made = periods[np.isfinite(periods)]
     return {

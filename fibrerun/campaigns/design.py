@@ -10,6 +10,7 @@ sample:                         # n fibres per trial and sweep point, drawn once
   fibre.wall_ratio: {normal: [0.5, 0.05]}             # mean, standard deviation
   fluid.shear_rate: {loguniform: [10.0, 1000.0]}      # low, high (> 0)
   fibre.elements: {table: {file: lengths.csv, column: N}}   # a row's value, uniformly
+  fibre.k_el: {choice: [1.0e3, 1.0e4]}                # one of the values, uniformly
 max_jobs: 20000                 # the most jobs the file may expand to (default 100 000)
 refine:                         # per trial, sweep point and sample: where `by` changes along `key`
   key: fibre.k_el
@@ -21,7 +22,7 @@ refine:                         # per trial, sweep point and sample: where `by` 
   max_rounds: 20
 ```
 
-A draw is the same for the same seed (numpy's PCG64); each sample's values enter its jobs'
+The distributions are ``fibrerun.physics.distributions``'s. A draw is the same for the same seed (numpy's PCG64); each sample's values enter its jobs'
 params beside ``sample`` (its index). Refinement is bisection along ``key`` wherever two
 neighbouring runs' ``by`` differ (a run that failed counts as its status), so a boundary costs a
 run per halving of its bracket and the rest of the range costs nothing more.
@@ -37,6 +38,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
+from fibrerun.physics.distributions import Distribution, DistributionError, is_number, parse_distribution
 from fibrerun.scenes.schema import Scene
 from fibrerun.scenes.yamlio import Located
 from fibrerun.simulation.summary import KEYS
@@ -44,69 +46,30 @@ from fibrerun.simulation.summary import KEYS
 MAX_JOBS = 100_000
 """The most jobs a campaign file expands to unless it sets ``max_jobs``."""
 
-TWO_NUMBERS = {
-    "uniform": "[low, high]",
-    "loguniform": "[low, high], both > 0",
-    "normal": "[mean, standard deviation > 0]",
-    "lognormal": "[median > 0, sigma of the log > 0]",
-}
-DISTRIBUTIONS = (*TWO_NUMBERS, "table")
-
-
-def _number(value: Any) -> bool:
-    return isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
-
-
-@dataclass(frozen=True)
-class Distribution:
-    kind: str
-    args: tuple[float, ...]  # two numbers, or a table's values
-
-    def draw(self, rng: np.random.Generator, n: int) -> np.ndarray:
-        a = self.args
-        if self.kind == "uniform":
-            return rng.uniform(a[0], a[1], n)
-        if self.kind == "loguniform":
-            return np.exp(rng.uniform(math.log(a[0]), math.log(a[1]), n))
-        if self.kind == "normal":
-            return rng.normal(a[0], a[1], n)
-        if self.kind == "lognormal":
-            return np.exp(rng.normal(math.log(a[0]), a[1], n))
-        return np.asarray(a)[rng.integers(0, len(a), n)]
-
 
 def _distribution(located: Located, key: str, spec: Any, base: Path) -> Distribution:
+    """``sample.<key>``'s distribution (``fibrerun.physics.distributions``), a table read from
+    its file relative to the campaign's."""
     path: tuple[str, ...] = ("sample", key)
-    if not (isinstance(spec, dict) and len(spec) == 1 and next(iter(spec)) in DISTRIBUTIONS):
-        raise located.error(path, f"expected one of {{{' | '.join(DISTRIBUTIONS)}: ...}}, got {spec!r}")
-    kind, args = next(iter(spec.items()))
-    path += (kind,)
-    if kind == "table":
+    table = None
+    if isinstance(spec, dict) and len(spec) == 1 and "table" in spec:
+        args = spec["table"]
+        path += ("table",)
         if not (isinstance(args, dict) and set(args) == {"file", "column"}):
             raise located.error(path, f"a table is {{file: CSV or Parquet, column: NAME}}, got {args!r}")
         file = (base / str(args["file"])).resolve()
         try:
-            table = pd.read_parquet(file) if file.suffix == ".parquet" else pd.read_csv(file)
+            frame = pd.read_parquet(file) if file.suffix == ".parquet" else pd.read_csv(file)
         except (OSError, ValueError) as exc:
             raise located.error(path + ("file",), f"cannot read the table: {exc}") from None
-        if args["column"] not in table.columns:
-            raise located.error(path + ("column",), f"no column {args['column']!r} (has {', '.join(table.columns)})")
-        values: list[Any] = table[args["column"]].dropna().to_numpy().tolist()  # Python numbers
-        if not values or not all(_number(v) for v in values):
-            raise located.error(path + ("column",), "the column must hold numbers, and at least one")
-        return Distribution(kind, tuple(float(v) for v in values))
-    if not (isinstance(args, list) and len(args) == 2 and all(_number(v) for v in args)):
-        raise located.error(path, f"{kind} takes {TWO_NUMBERS[kind]}, got {args!r}")
-    a, b = (float(v) for v in args)
-    valid = {
-        "uniform": a < b,
-        "loguniform": 0.0 < a < b,
-        "normal": b > 0.0,
-        "lognormal": a > 0.0 and b > 0.0,
-    }[kind]
-    if not valid:
-        raise located.error(path, f"{kind} takes {TWO_NUMBERS[kind]}, got {args!r}")
-    return Distribution(kind, (a, b))
+        if args["column"] not in frame.columns:
+            raise located.error(path + ("column",), f"no column {args['column']!r} (has {', '.join(frame.columns)})")
+        table = frame[args["column"]].dropna().to_numpy().tolist()  # Python numbers
+        path += ("column",)
+    try:
+        return parse_distribution(spec, table)
+    except DistributionError as exc:
+        raise located.error(path if table is not None else path + exc.path, exc.message) from None
 
 
 @dataclass(frozen=True)
@@ -121,15 +84,8 @@ class Sample:
         """Each sample's values, keyed as the scene's dotted keys, with its index as ``sample``.
         A distribution over whole numbers (a table of them) gives whole numbers."""
         rng = np.random.default_rng(self.seed)
-        columns = {key: d.draw(rng, self.n) for key, d in self.distributions.items()}
-        whole = {
-            key: d.kind == "table" and all(float(v).is_integer() for v in d.args)
-            for key, d in self.distributions.items()
-        }
-        return [
-            {"sample": i, **{k: int(v[i]) if whole[k] else float(v[i]) for k, v in columns.items()}}
-            for i in range(self.n)
-        ]
+        columns = {key: d.values(rng, self.n) for key, d in self.distributions.items()}
+        return [{"sample": i, **{k: v[i] for k, v in columns.items()}} for i in range(self.n)]
 
 
 def parse_sample(located: Located, spec: Any) -> Sample:
@@ -234,14 +190,14 @@ def parse_refine(located: Located, spec: Any, base: dict) -> Refine:
     if not isinstance(key, str):
         raise located.error(("refine", "key"), f"expected a dotted scene key, got {key!r}")
     base_value = _get_dotted(base, key)
-    if base_value is not None and not _number(base_value):
+    if base_value is not None and not is_number(base_value):
         raise located.error(("refine", "key"), f"{key} is not numeric (it is {base_value!r}): refine bisects a number")
     bounds = spec["range"]
     scale = spec.get("scale", "log")
     if scale not in ("log", "linear"):
         raise located.error(("refine", "scale"), f"expected log or linear, got {scale!r}")
     if not (
-        isinstance(bounds, list) and len(bounds) == 2 and all(_number(v) for v in bounds) and bounds[0] < bounds[1]
+        isinstance(bounds, list) and len(bounds) == 2 and all(is_number(v) for v in bounds) and bounds[0] < bounds[1]
     ):
         raise located.error(("refine", "range"), f"expected [low, high] with low < high, got {bounds!r}")
     if scale == "log" and bounds[0] <= 0:
@@ -255,7 +211,7 @@ def parse_refine(located: Located, spec: Any, base: dict) -> Refine:
         if not (isinstance(value, int) and not isinstance(value, bool) and value >= least):
             raise located.error(("refine", name), f"expected a whole number >= {least}, got {value!r}")
     tolerance = spec.get("tolerance", Refine.tolerance)
-    if not (_number(tolerance) and tolerance > 0):
+    if not (is_number(tolerance) and tolerance > 0):
         raise located.error(("refine", "tolerance"), f"expected a number > 0, got {tolerance!r}")
     return Refine(
         key,

@@ -22,6 +22,8 @@ fibre, so comparisons go between runs at the same l and N.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+
 import numpy as np
 import pandas as pd
 
@@ -37,19 +39,21 @@ def fibre_axes(frame: pd.DataFrame) -> np.ndarray:
     return p / np.linalg.norm(p, axis=1, keepdims=True)
 
 
-def _chains(frames: pd.DataFrame) -> tuple[np.ndarray, np.ndarray]:
-    """The frames' times (T) and element centres (T, M, N, 3), fibres and elements in order."""
-    ordered = frames.sort_values(["t", "fibre", "element"])
+def _chains(frames: pd.DataFrame) -> tuple[np.ndarray, list[np.ndarray]]:
+    """The frames' times (T) and each fibre's element centres (T, N_f, 3), fibres and elements
+    in order (the fibres of a population differ in N)."""
+    ordered = frames.sort_values(["fibre", "t", "element"])
     times = np.unique(ordered["t"].to_numpy())
-    m, n = ordered["fibre"].nunique(), ordered["element"].nunique()
-    return times, ordered[["x", "y", "z"]].to_numpy().reshape(len(times), m, n, 3)
+    return times, [
+        fibre[["x", "y", "z"]].to_numpy().reshape(len(times), -1, 3) for _, fibre in ordered.groupby("fibre", sort=True)
+    ]
 
 
 def fibre_periods(frames: pd.DataFrame) -> np.ndarray:
     """Each fibre's period TG (t*, see the module), NaN for a fibre that passed fewer than two
     multiples of 180 deg."""
     times, chains = _chains(frames)
-    p = chains[:, :, -1] - chains[:, :, 0]
+    p = np.stack([chain[:, -1] - chain[:, 0] for chain in chains], axis=1)  # (T, M, 3)
     turns = np.unwrap(np.arctan2(p[..., 0], p[..., 1]), axis=0) / np.pi  # half turns, (T, M)
     periods = np.full(turns.shape[1], np.nan)
     for f in range(turns.shape[1]):
@@ -64,22 +68,30 @@ def fibre_periods(frames: pd.DataFrame) -> np.ndarray:
     return periods
 
 
-def fibre_deflections(frames: pd.DataFrame, fibre_length: float) -> np.ndarray:
+def fibre_deflections(frames: pd.DataFrame, element_length: float = 2.0) -> np.ndarray:
     """Each fibre's chord deflection at each frame (T, M): the largest distance of an element
-    centre from the line through its end elements, in fibre lengths."""
+    centre from the line through its end elements, in its own length N l_o (``element_length``
+    l_o in a_o)."""
     _, chains = _chains(frames)
-    chord = chains[:, :, -1:] - chains[:, :, :1]
-    arm = chains - chains[:, :, :1]
-    away = np.linalg.norm(np.cross(arm, chord), axis=-1) / np.linalg.norm(chord, axis=-1)
-    return away.max(axis=-1) / fibre_length
+    deflections = []
+    for chain in chains:
+        chord = chain[:, -1:] - chain[:, :1]
+        away = np.linalg.norm(np.cross(chain - chain[:, :1], chord), axis=-1) / np.linalg.norm(chord, axis=-1)
+        deflections.append(away.max(axis=-1) / (element_length * chain.shape[1]))
+    return np.stack(deflections, axis=1)
 
 
-def orbit_constants(frame: pd.DataFrame, axis_ratio: float) -> np.ndarray:
-    """Each fibre's Jeffery orbit constant C in one frame, for the rigid chain's r_e (0 along
-    the vorticity axis z, infinite in the shear plane)."""
+def orbit_constants(frame: pd.DataFrame, axis_ratio: float | Sequence[float]) -> np.ndarray:
+    """Each fibre's Jeffery orbit constant C in one frame, for the rigid chain's r_e, one for
+    all fibres or each fibre's own (0 along the vorticity axis z, infinite in the shear plane)."""
     p = fibre_axes(frame)
     theta, phi = axis_angles(p[:, 0], p[:, 1], p[:, 2])
-    return Jeffery(axis_ratio).orbit_constant(theta, phi)
+    ratios = np.broadcast_to(np.asarray(axis_ratio, dtype=float), theta.shape)
+    c = np.empty_like(theta)
+    for r_e in np.unique(ratios):
+        fibres = ratios == r_e
+        c[fibres] = Jeffery(float(r_e)).orbit_constant(theta[fibres], phi[fibres])
+    return c
 
 
 def floc_index(frame: pd.DataFrame, box: tuple[float, float, float], cell: float, shear: float = 1.0) -> float:

@@ -10,13 +10,25 @@ from __future__ import annotations
 
 import hashlib
 from pathlib import Path
-from typing import Annotated, Literal
+from typing import Annotated, Any, Literal
 
 import numpy as np
-from pydantic import BaseModel, ConfigDict, Discriminator, Field, PrivateAttr, Tag, ValidationInfo, model_validator
+from pydantic import (
+    BaseModel,
+    ConfigDict,
+    Discriminator,
+    Field,
+    PrivateAttr,
+    Tag,
+    ValidationError,
+    ValidationInfo,
+    field_validator,
+    model_validator,
+)
 
 from fibrerun.io import from_scene_folder, read_placement
 from fibrerun.kernels.contacts import ContactLaw
+from fibrerun.physics.distributions import DistributionError, parse_distribution
 
 Positive = Annotated[float, Field(gt=0.0, allow_inf_nan=False)]
 NonNegative = Annotated[float, Field(ge=0.0, allow_inf_nan=False)]
@@ -124,6 +136,16 @@ class PlacementFile(BaseModel):
         return hashlib.sha256(self._positions).hexdigest()
 
 
+FIXED_IN_A_BOX = ("element_aspect", "kinks", "inertia")
+"""Fibre keys a population may not draw: they change which kernel runs (elongated elements,
+kinks) or how the elements' inertia is taken, and the box runs one kernel for all its fibres."""
+
+POPULATION_STREAM = 1
+"""The population's draws come from the seed's own stream (``numpy.random.default_rng([seed,
+1])``), apart from the placement's (``default_rng(seed)``), so the same seed places the fibres
+of a box with a population where it places those of one without."""
+
+
 class Suspension(BaseModel):
     """M fibres in a periodic box L_x x L_y x L_z (a_o), Lees-Edwards in simple shear.
 
@@ -134,7 +156,12 @@ class Suspension(BaseModel):
     placed one, with axes from ``placement``: ``random`` (isotropic), ``planar`` (in the shear
     plane x-y) or ``aligned`` (along the flow, x). Or ``placement: {file: F}`` gives every
     element's centre (``PlacementFile``), and M with it. The summary's averages leave out the
-    first ``transient`` t* (a fifth of the run unless given)."""
+    first ``transient`` t* (a fifth of the run unless given).
+
+    The fibres may differ: ``population`` maps fibre keys (``fibre.elements``, ``fibre.k_el``,
+    ...) to distributions (``fibrerun.physics.distributions``), and each fibre takes a draw of
+    each from the seed (``population_draws``), the rest of its keys the ``fibre`` section's. With a
+    population, n L^3 counts the fibres in lengths of the ``fibre`` section's fibre."""
 
     model_config = ConfigDict(extra="forbid", strict=True, frozen=True)
 
@@ -149,6 +176,36 @@ class Suspension(BaseModel):
     clearance: NonNegative = 0.1
     attempts: Annotated[int, Field(ge=1)] = 1000
     transient: NonNegative | None = None
+    population: dict[str, Any] | None = None
+
+    @field_validator("population")
+    @classmethod
+    def _distributions(cls, population: dict[str, Any] | None) -> dict[str, Any] | None:
+        for key, spec in (population or {}).items():
+            name = key.removeprefix("fibre.")
+            if not key.startswith("fibre.") or not name:
+                raise ValueError(f"{key}: a population draws fibre keys (fibre.elements, fibre.k_el, ...)")
+            if name in FIXED_IN_A_BOX:
+                raise ValueError(f"{key}: every fibre of a box has the same {name} (the box runs one kernel)")
+            try:
+                parse_distribution(spec)
+            except DistributionError as exc:
+                raise ValueError(f"{'.'.join((key, *exc.path))}: {exc.message}") from None
+        if population is not None and not population:
+            raise ValueError("the population draws no key: give fibre keys and their distributions, or leave it out")
+        return population
+
+    def population_draws(self, fibres: int) -> list[dict[str, int | float]]:
+        """Each of ``fibres`` fibres' drawn values, by fibre key (``elements``, ``k_el``, ...):
+        empty without a population."""
+        if not self.population:
+            return [{} for _ in range(fibres)]
+        rng = np.random.default_rng([self.seed, POPULATION_STREAM])
+        columns = {
+            key.removeprefix("fibre."): parse_distribution(spec).values(rng, fibres)
+            for key, spec in self.population.items()
+        }
+        return [{key: values[f] for key, values in columns.items()} for f in range(fibres)]
 
     @model_validator(mode="after")
     def _two_of_three(self) -> Suspension:
@@ -188,7 +245,9 @@ class Suspension(BaseModel):
     def refusal(self, scene) -> tuple[str, str] | None:
         """What of a scene (``fibrerun.scenes.schema.Scene``) the box cannot hold, as (key,
         why): a placement file of fibres with another N, a box shorter than a fibre (its images would touch it) or than three contact
-        reaches (the cell lists' 27 cells), and a flow other than simple shear or rest."""
+        reaches (the cell lists' 27 cells), and a flow other than simple shear or rest; with a
+        population, a fibre whose drawn keys do not make a fibre, or a drawn N beside a placement
+        file (which fixes each fibre's N)."""
         length = 2.0 * scene.fibre.elements
         given = self.given_positions
         if given is not None and given.shape[1] != scene.fibre.elements:
@@ -196,12 +255,24 @@ class Suspension(BaseModel):
             return "suspension.placement", (
                 f"{self.placement.file} holds fibres of {given.shape[1]} elements, the fibre has {scene.fibre.elements}"
             )
-        _, box = self.shape(length)
+        fibres, box = self.shape(length)
+        longest = length
+        if self.population:
+            if given is not None and "fibre.elements" in self.population:
+                return "suspension.population", "a placement file fixes each fibre's N: do not draw fibre.elements"
+            written = scene.fibre.model_dump(exclude_defaults=True)
+            for f, draw in enumerate(self.population_draws(fibres)):
+                try:
+                    type(scene.fibre).model_validate({**written, **draw})
+                except ValidationError as exc:
+                    why = "; ".join(f"{'.'.join(['fibre', *map(str, e['loc'])])}: {e['msg']}" for e in exc.errors())
+                    return "suspension.population", f"fibre {f + 1} draws {draw}: {why}"
+                longest = max(longest, 2.0 * draw.get("elements", scene.fibre.elements))
         key = "suspension.box" if self.box is not None else "suspension.nL3"
         for axis, side in zip("xyz", box):
-            if side < length:
+            if side < longest:
                 return key, (
-                    f"L_{axis} = {side:g} a_o is shorter than a fibre ({length:g} a_o): its images would touch it"
+                    f"L_{axis} = {side:g} a_o is shorter than a fibre ({longest:g} a_o): its images would touch it"
                 )
         if scene.contacts is not None:
             reach = scene.contacts.law().reach

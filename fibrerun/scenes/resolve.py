@@ -243,6 +243,37 @@ class ResolvedScene:
         return frozenset(self.scene.effects)
 
     @cached_property
+    def members(self) -> tuple[ResolvedScene, ...] | None:
+        """A suspension with a ``population``: each fibre's own resolved scene, its drawn fibre
+        keys set (``Suspension.population_draws``) and the rest of the scene this one's, at the
+        box's step ``dt``; None otherwise (every fibre is this scene's)."""
+        section = self.scene.suspension
+        if section is None or not section.population:
+            return None
+        members = self._members(self.dt)
+        assert all(m.plan.switches == self.plan.switches for m in members), "FIXED_IN_A_BOX keeps one kernel"
+        return members
+
+    def _members(self, dt: float | None) -> tuple[ResolvedScene, ...]:
+        """The population's fibres resolved at step ``dt`` (None: each at the scene's own
+        ``integrator.dt``); fibres that drew the same values share one."""
+        section = self.scene.suspension
+        assert section is not None
+        written = self.scene.fibre.model_dump(exclude_defaults=True)
+        lone = section.model_copy(update={"population": None, "placement": "random"})
+        integrator = self.scene.integrator if dt is None else self.scene.integrator.model_copy(update={"dt": dt})
+        resolved: dict[tuple, ResolvedScene] = {}
+        members = []
+        for draw in section.population_draws(self.fibres):
+            key = tuple(sorted(draw.items()))
+            if key not in resolved:
+                fibre = type(self.scene.fibre).model_validate({**written, **draw})
+                update = {"fibre": fibre, "suspension": lone, "integrator": integrator}
+                resolved[key] = resolve_scene(self.scene.model_copy(update=update))
+            members.append(resolved[key])
+        return tuple(members)
+
+    @cached_property
     def plan(self) -> Plan:
         """What runs (``Plan``)."""
         space, space_reason = self._space()
@@ -296,12 +327,16 @@ class ResolvedScene:
 
     @cached_property
     def dt(self) -> float:
-        """The time step: as given, or the scheme's safe step for ``dt: auto``; the rigid
-        model takes its own RK4 step (``fibrerun.physics.stability.rigid_dt``)."""
+        """The time step: as given, or the scheme's safe step for ``dt: auto`` (a box with a
+        population: its fibres' smallest); the rigid model takes its own RK4 step
+        (``fibrerun.physics.stability.rigid_dt``)."""
         if self.plan.motion == "rigid":
             return rigid_dt(self.constants, self.effects)
         dt = self.scene.integrator.dt
         if dt is None or dt == "auto":  # adaptive runs start from the automatic step
+            section = self.scene.suspension
+            if section is not None and section.population:  # the box steps at its most demanding fibre's
+                return min(member.dt for member in self._members(None))
             bounds = step_bounds(self.plan.on, self.scene).values()
             return min([auto_dt(self.scene.integrator.scheme, self.constants, self.effects), *bounds])
         return float(dt)

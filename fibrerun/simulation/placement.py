@@ -11,6 +11,7 @@ times. Units: lengths in a_o.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 
 import numpy as np
 
@@ -67,23 +68,25 @@ class _Grid:
             self.cells.setdefault(self._key(p), []).append(p)
 
 
-def place_fibres(suspension: Suspension, elements: int) -> np.ndarray:
-    """The element centres (M, N, 3) of the section's fibres: its placement file's, or M
-    straight fibres of N touching elements placed from its seed (element k of a fibre at
-    centre + (2k - (N - 1)) axis).
+def place_fibres(suspension: Suspension, elements: int, counts: Sequence[int] | None = None) -> list[np.ndarray]:
+    """The element centres (N_f, 3) of each of the section's fibres: its placement file's, or M
+    straight fibres placed from its seed (element k of a fibre of N at centre + (2k - (N - 1))
+    axis). M and the box follow from fibres of ``elements`` N; ``counts`` gives each fibre's own
+    N where they differ (a population).
 
     Raises ``PlacementError`` with the highest density reached when a fibre finds no room."""
     given = suspension.given_positions
     if given is not None:
-        return given
+        return list(given)
     length = 2.0 * elements
     m, sides = suspension.shape(length)
+    counts = [elements] * m if counts is None else list(counts)
     box = np.asarray(sides, dtype=float)
     rng = np.random.default_rng(suspension.seed)
     grid = _Grid(box, 2.0 + suspension.clearance)
-    along = 2.0 * np.arange(elements) - (elements - 1.0)
-    positions = np.empty((m, elements, 3))
-    for f in range(m):
+    positions = []
+    for f, n in enumerate(counts):
+        along = 2.0 * np.arange(n) - (n - 1.0)
         for _ in range(suspension.attempts):
             centre = rng.uniform(0.0, 1.0, 3) * box
             axis = random_axis(rng, suspension.placement)  # type: ignore[arg-type]  # a file returned above
@@ -99,5 +102,5 @@ def place_fibres(suspension: Suspension, elements: int) -> np.ndarray:
                 "lower nL3 or the clearance, or enlarge the box"
             )
         grid.add(elements_at)
-        positions[f] = elements_at
+        positions.append(elements_at)
     return positions

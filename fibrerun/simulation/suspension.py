@@ -136,18 +136,18 @@ class _Box:
         self.law = contacts.law() if contacts is not None else _NO_CONTACTS
         lx, ly, lz = resolved.box
         self.box = Box(lx, ly, lz, *cells_of(lx, ly, lz, max(self.law.reach, 2.0)))
-        n = resolved.elements
-        positions = place_fibres(section, n)
+        members = resolved.members or (resolved,) * resolved.fibres
+        positions = place_fibres(section, resolved.elements, [member.elements for member in members])
         self.m = len(positions)
         self.fibres = List()
         self.states = []
-        width = line_padded(n + 1)
-        for centres in positions:
-            arrays = fibre_arrays(resolved, scheme.history(resolved), scheme.system(resolved))
+        for member, centres in zip(members, positions):
+            arrays = fibre_arrays(member, scheme.history(member), scheme.system(member))
             state = arrays.motion.state
             state[PX : PZ + 1] = centres.T
             for i, tangent in enumerate(centreline_tangents(centres)):
                 state[QW : QZ + 1, i] = quaternion_from_axis(*tangent)
+            width = line_padded(member.elements + 1)
             work = aligned_zeros(N_WORK_3D_CONTACTS * width).reshape(-1, width)
             self.fibres.append(
                 (
@@ -155,14 +155,15 @@ class _Box:
                     arrays.bonds,
                     arrays.scratch._replace(work=work),
                     arrays.consts,
-                    fresh_log(resolved, state),
+                    fresh_log(member, state),
                 )
             )
             self.states.append(state)
-        e = self.m * n
-        self.offsets = np.arange(self.m + 1, dtype=np.int64) * n
-        self.member_fibre = np.repeat(np.arange(self.m, dtype=np.int64), n)
-        self.member = np.tile(np.arange(n, dtype=np.int64), self.m)
+        self.counts = np.array([len(centres) for centres in positions], dtype=np.int64)
+        e = int(self.counts.sum())
+        self.offsets = np.concatenate([[0], np.cumsum(self.counts)]).astype(np.int64)
+        self.member_fibre = np.repeat(np.arange(self.m, dtype=np.int64), self.counts)
+        self.member = np.concatenate([np.arange(n, dtype=np.int64) for n in self.counts])
         self.g = np.array(resolved.scene.flow.matrix, dtype=float)
         cells = self.box.nx * self.box.ny * self.box.nz
         self.scratch = (
@@ -214,13 +215,12 @@ class _Box:
         }
 
     def frame(self, t: float) -> pd.DataFrame:
-        n = self.resolved.elements
         rows = np.concatenate([np.vstack([s[PX : PZ + 1], s[QW : QZ + 1]]).T for s in self.states])
         return pd.DataFrame(
             {
                 "t": np.full(len(rows), t),
-                "fibre": np.repeat(np.arange(1, self.m + 1, dtype=np.int32), n),
-                "element": np.tile(np.arange(1, n + 1, dtype=np.int32), self.m),
+                "fibre": (self.member_fibre + 1).astype(np.int32),
+                "element": (self.member + 1).astype(np.int32),
                 **{name: rows[:, k] for k, name in enumerate(("x", "y", "z", "qw", "qx", "qy", "qz"))},
             }
         )
@@ -317,7 +317,7 @@ def _summary(resolved, box: _Box, stress: pd.DataFrame, wall: float, setup_s: fl
         "nL3": box.m * resolved.fibre_length**3 / math.prod(resolved.box),
         "t_final": t_final,
         "steps": box.steps,
-        "element_steps": box.steps * box.m * resolved.elements,
+        "element_steps": box.steps * int(box.counts.sum()),
         "dt": resolved.dt,
         "averaged_from": float(start),
         **averages,

@@ -43,6 +43,7 @@ def test_samples_follow_their_distributions_and_repeat_with_the_seed(tmp_path):
             "start.tilt_deg": {"normal": [0.0, 5.0]},
             "fibre.wall_ratio": {"lognormal": [0.3, 0.1]},
             "fibre.elements": {"table": {"file": "n.csv", "column": "N"}},
+            "stop.angle_deg": {"choice": [180.0, 360.5]},
         },
     }
     campaign = load_campaign(write(tmp_path, spec))
@@ -55,6 +56,7 @@ def test_samples_follow_their_distributions_and_repeat_with_the_seed(tmp_path):
     assert abs(draws["start.tilt_deg"].std() - 5.0) < 0.5
     assert abs(np.median(draws["fibre.wall_ratio"]) - 0.3) < 0.01
     assert set(draws["fibre.elements"]) == {10, 20, 40}
+    assert set(draws["stop.angle_deg"]) == {180.0, 360.5} and abs((draws["stop.angle_deg"] == 180.0).mean() - 0.5) < 0.1
     # each draw reaches its scene
     assert [job.resolved.elements for job in campaign.jobs] == list(draws["fibre.elements"])
     assert [job.resolved.groups.k_el for job in campaign.jobs] == pytest.approx(list(draws["fibre.k_el"]), rel=1e-12)

@@ -109,7 +109,7 @@ def test_the_dilute_stress_is_the_rigid_chains_jeffery_average():
     assert mean == pytest.approx(2 * math.pi * n * (r_e + 2 / 3), rel=1e-3)
     # the fibre's period read from its frames, as in a box of many: Jeffery's for r_e
     assert fibre_periods(run.frames)[0] == pytest.approx(2 * math.pi * (r_e + 1 / r_e), rel=1e-5)  # 1.4e-7 here
-    assert fibre_deflections(run.frames, 2.0 * n).max() < 1e-3
+    assert fibre_deflections(run.frames).max() < 1e-3
 
 
 @pytest.mark.parametrize(
