@@ -21,8 +21,10 @@ from __future__ import annotations
 
 import functools
 import math
+from typing import Literal
 
 import numpy as np
+from pydantic import BaseModel, ConfigDict
 
 from fibrerun.kernels.dense import cholesky_solve
 from fibrerun.kernels.hydrodynamics import (
@@ -213,3 +215,14 @@ def slowest_relaxation_time(n: int, c_tr: float, c_rot: float) -> float:
     mobility, _, _ = chain_mobility(n, 0.0, True, level="ft")
     root = np.sqrt(np.tile([c_tr] * 3 + [c_rot] * 3, n))
     return float(np.linalg.eigvalsh(root[:, None] * mobility * root[None, :]).max())
+
+
+class HydrodynamicInteraction(BaseModel):
+    """The interaction's level (issue 29): ``ft``, forces and torques (the RPY mobility of
+    spheres), or ``fts``, with each element's stresslet solved so that the rigid element does
+    not strain (``fibrerun.kernels.hydrodynamics``). The section may be left out: its defaults
+    hold."""
+
+    model_config = ConfigDict(extra="forbid", strict=True, frozen=True)
+
+    level: Literal[INTERACTION_LEVELS] = DEFAULT_INTERACTION_LEVEL  # type: ignore[valid-type]

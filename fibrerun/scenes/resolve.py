@@ -44,7 +44,8 @@ from fibrerun.physics.capabilities import (
 )
 from fibrerun.physics.flows import LinearFlow, linear_flow
 from fibrerun.physics.stability import auto_dt, rigid_dt
-from fibrerun.scenes.schema import At, Scene
+from fibrerun.scenes.base import At
+from fibrerun.scenes.schema import Scene
 from fibrerun.scenes.yamlio import Located, SceneError, load_yaml_file, load_yaml_text
 from fibrerun.version import MODEL_VERSION
 
