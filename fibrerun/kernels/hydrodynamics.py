@@ -360,6 +360,5 @@ def solve_interacting(
     )
     if not solve_dense(a, b):
         return False
-    for i in range(rhs.size):  # a loop: a slice copy compiles a shape check and its message
-        rhs[i] = b[i]
+    rhs[:] = b
     return True
