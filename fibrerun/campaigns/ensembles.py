@@ -76,7 +76,7 @@ def ensembles(campaign: Campaign, rows: pd.DataFrame) -> pd.DataFrame:
     parameter but ``replicate`` as a column, ``replicates``, ``ok``, and the statistics of
     every numeric summary key that some replicate has. ``rows`` are the campaign's results
     (``ResultStore.read()``)."""
-    by_id = rows.set_index("job_id") if len(rows) else pd.DataFrame()
+    by_id = rows.set_index("job_id") if "job_id" in rows.columns else pd.DataFrame(columns=["status"])
     groups: dict[tuple[str, tuple], list[Job]] = {}
     for job in campaign.jobs:
         groups.setdefault(ensemble_of(job), []).append(job)

@@ -18,8 +18,8 @@ max_jobs: 100000              # the most jobs the file may expand to
 Each trial is crossed with the sweep, the samples and the refinement's first grid; with none of
 them, the base is the one job. ``replicates: K`` makes each of those K jobs that differ only in
 the seeds the scene draws from (``fibrerun.physics.capabilities.seed_keys``: a suspension's
-placement), each seed derived from the hash of the job without replicates and the replicate's
-index (``replicate_seed``), so that adding replicates later adds jobs and changes none of the
+placement), each seed derived from the identity of the job without replicates and the
+replicate's index (``replicate_seed``), so that adding replicates later adds jobs and changes none of the
 earlier ones; ``fibrerun.campaigns.ensembles`` aggregates them. A refined campaign grows as its jobs finish
 (``Campaign.refinement_jobs``). A job's id is
 the hash of its canonical validated scene and the model version, so ``1e-3`` and
@@ -44,7 +44,7 @@ import pandas as pd
 
 from fibrerun.campaigns.design import MAX_JOBS, Refine, parse_refine, parse_sample
 from fibrerun.physics.capabilities import conflict, cost_factor, seed_keys
-from fibrerun.scenes.resolve import ResolvedScene, resolve_scene, validate_scene
+from fibrerun.scenes.resolve import ResolvedScene, resolve_scene, scene_hash, validate_scene
 from fibrerun.scenes.yamlio import Located, SceneError, load_yaml_file
 
 TOP_KEYS = (
@@ -179,11 +179,14 @@ class Campaign:
         return Campaign(f"{self.name}.{scheme}", self.description, self.source, self.text + note, tuple(jobs)), kept
 
 
-def replicate_seed(job_id: str, key: str, replicate: int) -> int:
-    """The seed ``key`` of replicate ``replicate`` of the job ``job_id`` (its hash without
-    replicates): 63 bits of SHA-256 of the three, so replicates never share a stream, and a
-    replicate's seed does not depend on how many there are."""
-    digest = hashlib.sha256(f"{job_id}:{key}:{replicate}".encode()).digest()
+def replicate_seed(identity: str, key: str, replicate: int) -> int:
+    """The seed ``key`` of replicate ``replicate`` of the job whose scene without replicates has
+    ``identity`` (``scene_hash(scene, versioned=False)``: the same across model versions, so
+    that replicates stay paired when the model changes): 63 bits of SHA-256 of the three, so
+    replicates never share a stream, and a replicate's seed does not depend on how many there
+    are. A seed written in the base or a trial enters the identity (it changes every replicate's
+    seed) and is not used itself."""
+    digest = hashlib.sha256(f"{identity}:{key}:{replicate}".encode()).digest()
     return int.from_bytes(digest[:8], "big") >> 1
 
 
@@ -366,7 +369,8 @@ def expand(located: Located) -> Campaign:
         for key in keys:
             if key in params_keys:
                 raise located.error(("replicates",), f"replicates set {key}: do not sweep or sample it as well")
-            _set_dotted(located, at.data, key, replicate_seed(resolved.hash, key, replicate), ("replicates",))
+            seed = replicate_seed(scene_hash(resolved.scene, versioned=False), key, replicate)
+            _set_dotted(located, at.data, key, seed, ("replicates",))
             at.lines[tuple(key.split("."))] = located.lines[("replicates",)]
             at.names[tuple(key.split("."))] = "replicates"
         return resolve_scene(validate_scene(at))

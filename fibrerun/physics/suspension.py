@@ -141,9 +141,17 @@ FIXED_IN_A_BOX = ("element_aspect", "kinks", "inertia")
 kinks) or how the elements' inertia is taken, and the box runs one kernel for all its fibres."""
 
 POPULATION_STREAM = 1
-"""The population's draws come from the seed's own stream (``numpy.random.default_rng([seed,
-1])``), apart from the placement's (``default_rng(seed)``), so the same seed places the fibres
-of a box with a population where it places those of one without."""
+"""The population's draws come from streams of the seed of their own, one per key
+(``population_rng``), apart from the placement's (``default_rng(seed)``): a key's draws do not
+depend on the other keys drawn or their order, and drawing only fibre keys that leave the fibre's
+length alone (k_el, ...) leaves the placement as it is without a population."""
+
+
+def population_rng(seed: int, key: str) -> np.random.Generator:
+    """The generator of a population key's draws: the seed's stream ``(POPULATION_STREAM, the
+    key's first 32 bits of SHA-256)``, spawned by numpy's SeedSequence apart from the seed's own."""
+    word = int.from_bytes(hashlib.sha256(key.encode()).digest()[:4], "big")
+    return np.random.default_rng(np.random.SeedSequence(seed, spawn_key=(POPULATION_STREAM, word)))
 
 
 class Suspension(BaseModel):
@@ -161,7 +169,8 @@ class Suspension(BaseModel):
     The fibres may differ: ``population`` maps fibre keys (``fibre.elements``, ``fibre.k_el``,
     ...) to distributions (``fibrerun.physics.distributions``), and each fibre takes a draw of
     each from the seed (``population_draws``), the rest of its keys the ``fibre`` section's. With a
-    population, n L^3 counts the fibres in lengths of the ``fibre`` section's fibre."""
+    population, n L^3 counts the fibres in lengths of the ``fibre`` section's fibre, and the
+    summary's groups are that fibre's."""
 
     model_config = ConfigDict(extra="forbid", strict=True, frozen=True)
 
@@ -181,31 +190,45 @@ class Suspension(BaseModel):
     @field_validator("population")
     @classmethod
     def _distributions(cls, population: dict[str, Any] | None) -> dict[str, Any] | None:
-        for key, spec in (population or {}).items():
+        """Each key checked and its distribution written canonically (``{kind: [floats]}``, keys
+        sorted), so that the same population is the same scene however its numbers are written."""
+        if population is None:
+            return None
+        if not population:
+            raise ValueError("the population draws no key: give fibre keys and their distributions, or leave it out")
+        canonical = {}
+        for key, spec in sorted(population.items()):
             name = key.removeprefix("fibre.")
             if not key.startswith("fibre.") or not name:
                 raise ValueError(f"{key}: a population draws fibre keys (fibre.elements, fibre.k_el, ...)")
             if name in FIXED_IN_A_BOX:
                 raise ValueError(f"{key}: every fibre of a box has the same {name} (the box runs one kernel)")
             try:
-                parse_distribution(spec)
+                distribution = parse_distribution(spec)
             except DistributionError as exc:
                 raise ValueError(f"{'.'.join((key, *exc.path))}: {exc.message}") from None
-        if population is not None and not population:
-            raise ValueError("the population draws no key: give fibre keys and their distributions, or leave it out")
-        return population
+            canonical[key] = {distribution.kind: list(distribution.args)}
+        return canonical
 
     def population_draws(self, fibres: int) -> list[dict[str, int | float]]:
         """Each of ``fibres`` fibres' drawn values, by fibre key (``elements``, ``k_el``, ...):
         empty without a population."""
         if not self.population:
             return [{} for _ in range(fibres)]
-        rng = np.random.default_rng([self.seed, POPULATION_STREAM])
         columns = {
-            key.removeprefix("fibre."): parse_distribution(spec).values(rng, fibres)
+            key.removeprefix("fibre."): parse_distribution(spec).values(population_rng(self.seed, key), fibres)
             for key, spec in self.population.items()
         }
         return [{key: values[f] for key, values in columns.items()} for f in range(fibres)]
+
+    def population_fibres(self, fibre: BaseModel, fibres: int) -> list[BaseModel]:
+        """Each of ``fibres`` fibres of the box: the scene's ``fibre`` section (a validated
+        ``fibrerun.scenes.schema.Fibre``) with its draws set, validated as a fibre (pydantic's
+        ValidationError if a draw makes none); without a population, ``fibre`` for all."""
+        written = fibre.model_dump(exclude_defaults=True)
+        return [
+            type(fibre).model_validate({**written, **draw}) if draw else fibre for draw in self.population_draws(fibres)
+        ]
 
     @model_validator(mode="after")
     def _two_of_three(self) -> Suspension:
@@ -260,14 +283,12 @@ class Suspension(BaseModel):
         if self.population:
             if given is not None and "fibre.elements" in self.population:
                 return "suspension.population", "a placement file fixes each fibre's N: do not draw fibre.elements"
-            written = scene.fibre.model_dump(exclude_defaults=True)
-            for f, draw in enumerate(self.population_draws(fibres)):
-                try:
-                    type(scene.fibre).model_validate({**written, **draw})
-                except ValidationError as exc:
-                    why = "; ".join(f"{'.'.join(['fibre', *map(str, e['loc'])])}: {e['msg']}" for e in exc.errors())
-                    return "suspension.population", f"fibre {f + 1} draws {draw}: {why}"
-                longest = max(longest, 2.0 * draw.get("elements", scene.fibre.elements))
+            try:
+                members = self.population_fibres(scene.fibre, fibres)
+            except ValidationError as exc:
+                why = "; ".join(f"{'.'.join(['fibre', *map(str, e['loc'])])}: {e['msg']}" for e in exc.errors())
+                return "suspension.population", f"a fibre's draws make no fibre: {why}"
+            longest = max(2.0 * member.elements for member in members)  # type: ignore[attr-defined]
         key = "suspension.box" if self.box is not None else "suspension.nL3"
         for axis, side in zip("xyz", box):
             if side < longest:

@@ -126,7 +126,7 @@ def validate_scene(located: Located, path: tuple = ()) -> Scene:
         raise _located_error(located, exc, path) from None
 
 
-def scene_hash(scene: Scene) -> str:
+def scene_hash(scene: Scene, versioned: bool = True) -> str:
     """Job identity: sha256 of the canonical JSON of the validated scene and MODEL_VERSION.
 
     Canonical: numbers as validated floats (``1e-3`` is ``0.001``), sorted keys, and values
@@ -135,6 +135,8 @@ def scene_hash(scene: Scene) -> str:
     section that may be left out stands in full wherever its row is on, so that a change of its
     defaults (the interaction's level) makes new jobs. A
     centreline or placement file stands in it as the sha256 of its numbers, not as its name.
+    ``versioned=False`` leaves MODEL_VERSION out: the scene's identity across model versions
+    (what a replicate's seeds derive from, so replicates stay paired when the model changes).
     """
     dump = scene.model_dump(mode="json", exclude_defaults=True)
     for row in WITH_PARAMETERS:  # a section left to its defaults stands in full: a new default is a new job
@@ -146,7 +148,7 @@ def scene_hash(scene: Scene) -> str:
     if placement is not None and not isinstance(placement, str):
         dump["suspension"]["placement"] = placement.sha256
     canonical = json.dumps(
-        {"model_version": MODEL_VERSION, "scene": dump},
+        {"model_version": MODEL_VERSION, "scene": dump} if versioned else {"scene": dump},
         sort_keys=True,
         separators=(",", ":"),
     )
@@ -252,23 +254,29 @@ class ResolvedScene:
         if section is None or not section.population:
             return None
         members = self._members(self.dt)
-        assert all(m.plan.switches == self.plan.switches for m in members), "FIXED_IN_A_BOX keeps one kernel"
+        if any(m.plan.switches != self.plan.switches for m in members):  # FIXED_IN_A_BOX should prevent it
+            raise ValueError("suspension.population: a fibre's draws change which kernel runs")
         return members
+
+    @cached_property
+    def _population_fibres(self) -> list:
+        """The box's fibre sections, drawn once (``Suspension.population_fibres``)."""
+        section = self.scene.suspension
+        assert section is not None
+        return section.population_fibres(self.scene.fibre, self.fibres)
 
     def _members(self, dt: float | None) -> tuple[ResolvedScene, ...]:
         """The population's fibres resolved at step ``dt`` (None: each at the scene's own
         ``integrator.dt``); fibres that drew the same values share one."""
         section = self.scene.suspension
         assert section is not None
-        written = self.scene.fibre.model_dump(exclude_defaults=True)
         lone = section.model_copy(update={"population": None, "placement": "random"})
         integrator = self.scene.integrator if dt is None else self.scene.integrator.model_copy(update={"dt": dt})
-        resolved: dict[tuple, ResolvedScene] = {}
+        resolved: dict[str, ResolvedScene] = {}
         members = []
-        for draw in section.population_draws(self.fibres):
-            key = tuple(sorted(draw.items()))
+        for fibre in self._population_fibres:
+            key = fibre.model_dump_json()
             if key not in resolved:
-                fibre = type(self.scene.fibre).model_validate({**written, **draw})
                 update = {"fibre": fibre, "suspension": lone, "integrator": integrator}
                 resolved[key] = resolve_scene(self.scene.model_copy(update=update))
             members.append(resolved[key])

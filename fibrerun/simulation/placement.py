@@ -81,6 +81,8 @@ def place_fibres(suspension: Suspension, elements: int, counts: Sequence[int] | 
     length = 2.0 * elements
     m, sides = suspension.shape(length)
     counts = [elements] * m if counts is None else list(counts)
+    if len(counts) != m:
+        raise ValueError(f"{len(counts)} fibre lengths for the box's {m} fibres")
     box = np.asarray(sides, dtype=float)
     rng = np.random.default_rng(suspension.seed)
     grid = _Grid(box, 2.0 + suspension.clearance)

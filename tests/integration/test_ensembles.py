@@ -16,6 +16,7 @@ from fibrerun.campaigns.ensembles import ensembles, statistics, t_quantile
 from fibrerun.campaigns.spec import replicate_seed
 from fibrerun.cli import main
 from fibrerun.scenes import SceneError
+from fibrerun.scenes.resolve import scene_hash
 
 BOX = {
     "fibre": {"elements": 10, "k_el": 3000.0, "Re_p": 0.1},
@@ -86,7 +87,9 @@ def test_replicates_expand_each_job_with_seeds_from_its_hash(tmp_path):
     plain = load_campaign(write(tmp_path, {k: v for k, v in boxes(3).items() if k != "replicates"}, "plain.yaml"))
     for job in three.jobs:
         base = next(p for p in plain.jobs if p.params["contacts.friction"] == job.params["contacts.friction"])
-        seed = replicate_seed(base.id, "suspension.seed", job.params["replicate"])
+        seed = replicate_seed(
+            scene_hash(base.resolved.scene, versioned=False), "suspension.seed", job.params["replicate"]
+        )
         assert job.resolved.scene.suspension.seed == seed
     assert len({j.resolved.scene.suspension.seed for j in three.jobs}) == 6
     five = load_campaign(write(tmp_path, boxes(5), "five.yaml"))
@@ -152,5 +155,8 @@ def test_a_campaign_of_replicates_writes_its_ensembles(tmp_path, capsys):
             values = rows.set_index("job_id").loc[ids, key].to_numpy(dtype=float)
             expected = statistics(values)
             assert [ensemble[key + s] for s in ("", "_se", "_ci_low", "_ci_high", "_n")] == list(expected), key
+    assert (table["eta_sp_se"] > 0).all()  # the replicates differ: each box placed from its own seed
     assert "ensembles (" in printed and "3/3" in printed and "+-" in printed
     pd.testing.assert_frame_equal(ensembles(campaign, rows), table)
+    nothing = ensembles(campaign, rows.iloc[:0])  # before any job has a row (a run interrupted at once)
+    assert list(nothing["ok"]) == [0, 0] and list(nothing["replicates"]) == [3, 3]

@@ -99,3 +99,58 @@ def test_a_drawn_n_beside_a_placement_file_is_refused(tmp_path):
     del scene["suspension"]["fibres"]
     with pytest.raises(SceneError, match="a placement file fixes each fibre's N"):
         load_scene(scene)
+
+
+def test_a_keys_draws_do_not_depend_on_the_other_keys_or_how_the_numbers_are_written():
+    """Each key draws from its own stream: reordering the keys or adding one changes no other
+    key's draws, and the same distribution written with other numerals is the same scene."""
+    forward = load_scene(box(population=MIXED))
+    backward = load_scene(box(population=dict(reversed(MIXED.items()))))
+    assert backward.hash == forward.hash
+    assert backward.scene.suspension.population_draws(4) == forward.scene.suspension.population_draws(4)
+    alone = load_scene(box(population={"fibre.k_el": MIXED["fibre.k_el"]})).scene.suspension.population_draws(4)
+    assert [d["k_el"] for d in alone] == [d["k_el"] for d in forward.scene.suspension.population_draws(4)]
+    respelled = load_scene(box(population={**MIXED, "fibre.k_el": {"loguniform": [1000, 100000]}}))
+    assert respelled.hash == forward.hash
+
+
+def test_with_dt_auto_the_box_steps_at_its_most_demanding_fibres_step():
+    """With inertia, dt: auto follows each fibre's drag relaxation (its Re_p): the box takes the
+    smallest, and every fibre steps at it."""
+    scene = box(population={"fibre.Re_p": {"choice": [0.01, 3.0]}})
+    scene["effects"] = ["drag", "inertia", *EFFECTS[1:]]
+    scene["integrator"] = {"scheme": "li-bdf2", "dt": "auto"}
+    resolved = load_scene(scene)
+    own = [m.dt for m in resolved._members(None)]
+    assert len(set(own)) > 1 and resolved.dt == min(own)
+    assert {m.dt for m in resolved.members} == {resolved.dt}
+
+
+def test_each_fibres_orbit_constant_is_read_for_its_own_axis_ratio():
+    from fibrerun.observables.suspension import orbit_constants
+    from fibrerun.physics.jeffery import Jeffery, axis_angles
+
+    rng = np.random.default_rng(3)
+    axes = rng.normal(size=(3, 3))
+    rows = [
+        {"t": 0.0, "fibre": f + 1, "element": k + 1, **dict(zip("xyz", (2 * k - 1) * axes[f]))}
+        for f in range(3)
+        for k in range(2)
+    ]
+    ratios = [2.0, 5.0, 9.0]
+    c = orbit_constants(pd.DataFrame(rows), ratios)
+    p = axes / np.linalg.norm(axes, axis=1, keepdims=True)
+    theta, phi = axis_angles(p[:, 0], p[:, 1], p[:, 2])
+    expected = [Jeffery(r).orbit_constant(theta[f], phi[f]) for f, r in enumerate(ratios)]
+    np.testing.assert_allclose(c, expected, rtol=1e-14)
+    assert not np.allclose(c, orbit_constants(pd.DataFrame(rows), ratios[0]))
+
+
+def test_a_bad_population_in_a_file_names_its_line(tmp_path):
+    import yaml
+
+    path = tmp_path / "box.yaml"
+    path.write_text(yaml.safe_dump(box(population={"fibre.k_el": {"normal": [1.0, -1.0]}}), sort_keys=False))
+    line = next(i for i, text in enumerate(path.read_text().splitlines(), 1) if "population" in text)
+    with pytest.raises(SceneError, match=rf"box\.yaml:{line}: suspension\.population: .*normal takes"):
+        load_scene(path)
