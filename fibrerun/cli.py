@@ -116,7 +116,7 @@ def _run_suspension(resolved, args) -> int:
     if args.json:
         print(json.dumps(summary, allow_nan=False))
     else:
-        print(format_suspension(result.summary, args.scene))
+        print(format_suspension(result.summary, args.scene, resolved))
     return EXIT_OK if result.status == "ok" else EXIT_FAILED
 
 

@@ -187,10 +187,29 @@ def _text(value) -> str:
     return format_number(value, 4) if isinstance(value, float) else str(value)
 
 
-def format_suspension(summary: dict, source: str) -> str:
-    """The readable summary of a suspension run: every key of ``SUSPENSION_ROW`` with its unit."""
+def population_text(resolved: ResolvedScene) -> str:
+    """A box's population in words: the range of each drawn key over its fibres ("" for none)."""
+    members = resolved.members
+    section = resolved.scene.suspension
+    if not members or section is None or not section.population:
+        return ""
+    drawn = [key.removeprefix("fibre.") for key in section.population]
+    fibres = resolved.population_fibres
+    ranges = []
+    for key in drawn:
+        values = [getattr(f, key) for f in fibres]
+        ranges.append(f"{key} {format_number(min(values), 4)} to {format_number(max(values), 4)}")
+    return "a population: " + ", ".join(ranges) + " (the groups below are the fibre section's)"
+
+
+def format_suspension(summary: dict, source: str, resolved: ResolvedScene | None = None) -> str:
+    """The readable summary of a suspension run: every key of ``SUSPENSION_ROW`` with its unit,
+    after the box's population where it has one."""
     width = max(len(f.name) for f in SUSPENSION_ROW)
     lines = [f"{source}: a suspension of {summary['fibres']} fibres"]
+    population = population_text(resolved) if resolved is not None else ""
+    if population:
+        lines.append(f"  {population}")
     for f in SUSPENSION_ROW:
         unit = "" if f.unit in ("1", None) else f"  {f.unit}"
         lines.append(f"  {f.name.ljust(width)}  {_text(summary[f.name])}{unit}")

@@ -259,7 +259,7 @@ class ResolvedScene:
         return members
 
     @cached_property
-    def _population_fibres(self) -> list:
+    def population_fibres(self) -> list:
         """The box's fibre sections, drawn once (``Suspension.population_fibres``)."""
         section = self.scene.suspension
         assert section is not None
@@ -274,7 +274,7 @@ class ResolvedScene:
         integrator = self.scene.integrator if dt is None else self.scene.integrator.model_copy(update={"dt": dt})
         resolved: dict[str, ResolvedScene] = {}
         members = []
-        for fibre in self._population_fibres:
+        for fibre in self.population_fibres:
             key = fibre.model_dump_json()
             if key not in resolved:
                 update = {"fibre": fibre, "suspension": lone, "integrator": integrator}

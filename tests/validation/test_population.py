@@ -154,3 +154,16 @@ def test_a_bad_population_in_a_file_names_its_line(tmp_path):
     line = next(i for i, text in enumerate(path.read_text().splitlines(), 1) if "population" in text)
     with pytest.raises(SceneError, match=rf"box\.yaml:{line}: suspension\.population: .*normal takes"):
         load_scene(path)
+
+
+def test_the_cli_says_what_the_population_drew(tmp_path, capsys):
+    import yaml
+
+    from fibrerun.cli import main
+
+    path = tmp_path / "box.yaml"
+    path.write_text(yaml.safe_dump(box(t_end=0.1, population=MIXED), sort_keys=False))
+    assert main(["run", str(path)]) == 0
+    fibres = load_scene(path).population_fibres
+    n = sorted({f.elements for f in fibres})
+    assert f"a population: elements {n[0]} to {n[-1]}, k_el " in capsys.readouterr().out
