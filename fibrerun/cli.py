@@ -124,13 +124,24 @@ _LONE_COLUMNS = (("t360", "t360"), ("TG", "TG"), ("defl. 180", "deflection_at_18
 _BOX_COLUMNS = (("eta_sp", "eta_sp"), ("+-", "eta_sp_err"), ("N1", "N1"), ("contacts/fibre", "contacts_per_fibre"))
 
 
+def _result_columns(jobs) -> tuple[tuple[str, str], ...]:
+    """The result columns a table of ``jobs`` shows: a lone fibre's, a suspension's, or both."""
+    boxes = {job.resolved.is_suspension for job in jobs}
+    return (_LONE_COLUMNS if False in boxes else ()) + (_BOX_COLUMNS if True in boxes else ())
+
+
+def _aligned(head: list[str], rows: list[list]) -> str:
+    """``head`` and ``rows`` as text columns, each as wide as its widest cell."""
+    widths = [max(len(str(x)) for x in col) for col in zip(head, *rows)]
+    return "\n".join("  ".join(str(x).ljust(w) for x, w in zip(line, widths)).rstrip() for line in [head, *rows])
+
+
 def _job_table(jobs, df=None) -> str:
     """One line per job: trial, swept values, groups, and results where there are some (a
     lone fibre's crossings, a suspension's averages)."""
     from fibrerun.simulation.summary import format_number as _fmt
 
-    boxes = {job.resolved.is_suspension for job in jobs}
-    columns = (_LONE_COLUMNS if False in boxes else ()) + (_BOX_COLUMNS if True in boxes else ())
+    columns = _result_columns(jobs)
     rows = []
     by_id = {} if df is None else {r["job_id"]: r for r in df.to_dict("records")}
     for job in jobs:
@@ -147,40 +158,27 @@ def _job_table(jobs, df=None) -> str:
         )
     head = ["job", "trial", "sweep", "N", "k_el", "Re_p", "dt"]
     head += ["est. element-steps", ""] if df is None else [*(name for name, _ in columns), "status", "wall s"]
-    widths = [max(len(str(x)) for x in col) for col in zip(head, *rows)]
-    lines = ["  ".join(str(x).ljust(w) for x, w in zip(line, widths)).rstrip() for line in [head, *rows]]
-    return "\n".join(lines)
+    return _aligned(head, rows)
 
 
 def _ensemble_table(campaign, df) -> str:
     """One line per ensemble of a campaign with replicates: trial, swept values, replicates run
     ok, and each result column's mean +- the half-width of its 95 % interval."""
-    from fibrerun.campaigns.ensembles import ensembles
-    from fibrerun.campaigns.spec import REPLICATE
+    from fibrerun.campaigns.ensembles import ensemble_of, ensembles
     from fibrerun.simulation.summary import format_number as _fmt
 
-    boxes = {job.resolved.is_suspension for job in campaign.jobs}
-    columns = [
-        c for c in (_LONE_COLUMNS if False in boxes else ()) + (_BOX_COLUMNS if True in boxes else ()) if c[0] != "+-"
-    ]
-    table = ensembles(campaign, df)
-    fixed = {"trial", "replicates", "ok"}
-    params = [c for c in table.columns if c in {k for j in campaign.jobs for k in j.params if k != REPLICATE}]
+    columns = [c for c in _result_columns(campaign.jobs) if c[0] != "+-"]
+    params = list(dict.fromkeys(k for job in campaign.jobs for k, _ in ensemble_of(job)[1]))
     head = ["trial", "sweep", "ok", *(f"{name} (95 %)" for name, _ in columns)]
     rows = []
-    for r in table.to_dict("records"):
-        cells = [
-            r["trial"],
-            " ".join(f"{k}={_fmt(r[k])}" for k in params if k not in fixed),
-            f"{r['ok']}/{r['replicates']}",
-        ]
+    for r in ensembles(campaign, df).to_dict("records"):
+        cells = [r["trial"], " ".join(f"{k}={_fmt(r[k])}" for k in params), f"{r['ok']}/{r['replicates']}"]
         for _, key in columns:
             mean, high = r.get(key, math.nan), r.get(key + "_ci_high", math.nan)
             interval = f" +- {_fmt(high - mean, 2)}" if math.isfinite(high) else ""
             cells.append(_fmt(mean, 4) + interval if math.isfinite(mean) else "")
         rows.append(cells)
-    widths = [max(len(str(x)) for x in col) for col in zip(head, *rows)]
-    return "\n".join("  ".join(str(x).ljust(w) for x, w in zip(line, widths)).rstrip() for line in [head, *rows])
+    return _aligned(head, rows)
 
 
 def _cmd_campaign(args) -> int:

@@ -189,15 +189,12 @@ def _text(value) -> str:
 
 def population_text(resolved: ResolvedScene) -> str:
     """A box's population in words: the range of each drawn key over its fibres ("" for none)."""
-    members = resolved.members
     section = resolved.scene.suspension
-    if not members or section is None or not section.population:
+    if section is None or not section.population:
         return ""
-    drawn = [key.removeprefix("fibre.") for key in section.population]
-    fibres = resolved.population_fibres
     ranges = []
-    for key in drawn:
-        values = [getattr(f, key) for f in fibres]
+    for key in (key.removeprefix("fibre.") for key in section.population):
+        values = [getattr(f, key) for f in resolved.population_fibres]
         ranges.append(f"{key} {format_number(min(values), 4)} to {format_number(max(values), 4)}")
     return "a population: " + ", ".join(ranges) + " (the groups below are the fibre section's)"
 

@@ -191,7 +191,7 @@ def replicate_seed(identity: str, key: str, replicate: int) -> int:
 
 
 def _replicates(located: Located, data: dict, refine: Refine | None) -> int:
-    """The ``replicates:`` count (1 without the key), refused with a key its seeds would override."""
+    """The ``replicates:`` count (1 without the key); refused beside ``refine``."""
     count = data.get("replicates", 1)
     if not (isinstance(count, int) and not isinstance(count, bool) and count >= 1):
         raise located.error(("replicates",), f"expected a whole number >= 1, got {count!r}")
@@ -352,28 +352,34 @@ def expand(located: Located) -> Campaign:
             path = tuple(key.split("."))
             at.lines[path] = located.lines[origin]
             at.names[path] = ".".join(origin)
-        resolved = resolve_scene(validate_scene(at))
         if REPLICATE in params:
-            resolved = _replicated(at, resolved, params[REPLICATE])
+            _seed(at, trial, params)
+        resolved = resolve_scene(validate_scene(at))
         return Job(id=resolved.hash, trial=trial, params=params, resolved=resolved)
 
-    def _replicated(at: Located, resolved: ResolvedScene, replicate: int) -> ResolvedScene:
-        """The scene ``at`` with each of its seeds set for ``replicate``."""
-        keys = seed_keys(resolved.plan.on)
-        if not keys:
-            raise located.error(
-                ("replicates",),
-                "replicates need a seed source, and this scene draws nothing at random "
-                "(a suspension's placement does): its replicates would all be the same run",
-            )
+    origins: dict[tuple, tuple[tuple[str, ...], str]] = {}  # a point's seed keys and identity, once
+
+    def _seed(at: Located, trial: str, params: dict) -> None:
+        """Set each seed of the scene ``at`` for the replicate ``params`` names."""
+        point = (trial, tuple((k, v) for k, v in params.items() if k != REPLICATE))
+        if point not in origins:
+            alone = resolve_scene(validate_scene(at))
+            keys = seed_keys(alone.plan.on)
+            if not keys:
+                raise located.error(
+                    ("replicates",),
+                    "replicates need a seed source, and this scene draws nothing at random "
+                    "(a suspension's placement does): its replicates would all be the same run",
+                )
+            for key in keys:
+                if key in params_keys:
+                    raise located.error(("replicates",), f"replicates set {key}: do not sweep or sample it as well")
+            origins[point] = keys, scene_hash(alone.scene, versioned=False)
+        keys, identity = origins[point]
         for key in keys:
-            if key in params_keys:
-                raise located.error(("replicates",), f"replicates set {key}: do not sweep or sample it as well")
-            seed = replicate_seed(scene_hash(resolved.scene, versioned=False), key, replicate)
-            _set_dotted(located, at.data, key, seed, ("replicates",))
+            _set_dotted(located, at.data, key, replicate_seed(identity, key, params[REPLICATE]), ("replicates",))
             at.lines[tuple(key.split("."))] = located.lines[("replicates",)]
             at.names[tuple(key.split("."))] = "replicates"
-        return resolve_scene(validate_scene(at))
 
     params_keys = {*axes, *(sample.distributions if sample else ()), *((refine.key,) if refine else ())}
     jobs: list[Job] = []
