@@ -70,7 +70,8 @@ def measure(timed: dict, before: dict | None, root: str | None = None) -> dict:
         if root is not None:
             env["PYTHONPATH"] = os.pathsep.join([root, *filter(None, [os.environ.get("PYTHONPATH")])])
         args = [sys.executable, "-c", CHILD, json.dumps(timed), json.dumps(before)]
-        done = subprocess.run(args, env=env, capture_output=True, text=True, check=True)
+        # in the cache folder, outside any checkout: ``python -c`` puts its working directory first on sys.path
+        done = subprocess.run(args, env=env, capture_output=True, text=True, check=True, cwd=cache)
     return json.loads(done.stdout.splitlines()[-1])
 
 

@@ -4,7 +4,7 @@
    overdamped, free-draining and with ``hydrodynamic_interaction``, in the plane (and in 3-D up
    to N = 60). Each kernel is compiled (or loaded) before its timed run and the compile time is
    printed apart; best of three timed chunks of steps, interleaved free / RPY, so that the VM's
-   drift hits both alike. The dense solve is O(N^3) a step against the banded O(N).
+   drift hits both alike. The dense solve is O(N^3) a step against the block-tridiagonal O(N).
 2. The stresslet level against the force-torque level (issue 29), the same fibre with
    ``hydrodynamic_interaction: {level: fts}`` and ``{level: ft}``, interleaved: time per step
    and the ratio, N = 10 ... 200 in the plane, and 3-D to N = 60.

@@ -163,8 +163,9 @@ def hot_loop_vectorisation(
     choice of 4 leaves a loop of 20 elements one vector iteration and a scalar rest.
     Element-wise IEEE arithmetic gives the same bits in vector and scalar form (tested). A
     forced width also lets LLVM reorder a loop's floating-point sum (it takes the width as a
-    hint that permits it): such a sum, the banded solve's back substitution among them, is
-    added in partial sums, the same bits from run to run but not a scalar loop's. The options are global to LLVM, so they are set only while compiling
+    hint that permits it): such a sum is added in partial sums, the same bits from run to run
+    but not a scalar loop's (the block-tridiagonal solve is written without such sums, so that
+    its lanes and its lone solve agree bit for bit). The options are global to LLVM, so they are set only while compiling
     and restored after. With a fixed width LLVM reports every loop it cannot vectorise
     ("remark: ... loop not vectorized", on stderr): those lines are dropped, anything else
     written to stderr meanwhile is passed on.

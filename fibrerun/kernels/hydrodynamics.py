@@ -48,7 +48,7 @@ alpha = r (12 - 5 r) / 160, beta = r^2 / 128, c_rd = 3 r (6 - r^2) / 256, d0 = 3
 At r = 0 they are the self terms (B = 0, C = 3 / (20 pi)).
 
 The implicit schemes take the interaction (the ``hydrodynamic_interaction`` effect) through
-``solve_interacting``: their banded system, assembled without drag, becomes a dense one whose
+``solve_interacting``: their block-tridiagonal system, assembled without drag, becomes a dense one whose
 momentum rows are multiplied by M (see there).
 """
 
@@ -254,14 +254,14 @@ def fts_mobility(x, y, z, basis, strain_inf, components, mobility, ambient, b, c
 
 
 DENSE_SCRATCH = "the dense system and its right-hand side, and the mobility (6N)^2 (``interaction_size``)"
-"""What the interaction's solve needs beyond the banded system, in words."""
+"""What the interaction's solve needs beyond the block-tridiagonal system, in words."""
 
 STRESSLET_SCRATCH = "B (6N x 5N), C (5N)^2 and C^-1 [B^T, E_inf] (3 modes in the plane, 5 in 3-D; ``interaction_size``)"
 """What the stresslet level needs beyond the force-torque level's solve, in words."""
 
 
 def interaction_size(unknowns: int, elements: int, stresslets: bool = False) -> int:
-    """Length of the work the dense solve needs after the banded system: the dense matrix
+    """Length of the work the dense solve needs after the block-tridiagonal system: the dense matrix
     and right-hand side, the mobility (6N, 6N) and the ambient disturbance u_s (6N); with
     ``stresslets`` the reduction's B, C and C^-1 [B^T, E_inf] (``fts_mobility``)."""
     n = elements
@@ -270,11 +270,10 @@ def interaction_size(unknowns: int, elements: int, stresslets: bool = False) -> 
 
 
 @kernel
-def interacting_system(
-    ab, rhs, kl, stride, unknowns, components, mobility, ambient, scale, xs, ys, zs, g, spin, hh, a, b
-):
+def interacting_system(ab, rhs, unknowns, components, mobility, ambient, scale, xs, ys, zs, g, spin, hh, a, b):
     """The implicit step's dense system ``a x = b`` with hydrodynamic interaction, from its
-    banded form ``ab``, ``rhs`` (unfactorised, ``fibrerun.kernels.banded``) assembled without drag.
+    block-tridiagonal form ``ab``, ``rhs`` (unfactorised, ``fibrerun.kernels.blocks``)
+    assembled without drag.
 
     Element i's velocity unknowns sit at ``stride i + unknowns[k]`` and are the mobility's
     components ``components[k]`` (0-2: V_x, V_y, V_z; 3-5: w_x, w_y, w_z). Without drag each
@@ -286,14 +285,13 @@ def interacting_system(
     ``(V - hh g V) + M (P x) = g r* + u_s + M r0`` (``w + M (P x) = Omega + u_s + M r0`` for
     rotation): the resistance form multiplied through by M, which needs no inverse.
     The constraint rows (no slip, inextensible bonds) are kept as they are."""
-    nu = rhs.size
-    n = xs.size
+    n, stride = xs.size, ab.shape[2]
     per = unknowns.size
     a[:, :] = 0.0
-    for i in range(nu):
-        for j in range(max(0, i - kl), min(nu, i + kl + 1)):
-            a[i, j] = ab[i, j - i + kl]
-        b[i] = rhs[i]
+    for ei in range(n):
+        for near in range(max(0, ei - 1), min(n, ei + 2)):
+            a[stride * ei : stride * ei + stride, stride * near : stride * near + stride] = ab[ei, near - ei + 1]
+    b[:] = rhs
     for ei in range(n):
         for k in range(per):
             row = stride * ei + unknowns[k]
@@ -304,8 +302,10 @@ def interacting_system(
                 for m in range(per):
                     src = stride * ej + unknowns[m]
                     mk = scale * mobility[ck, 6 * ej + components[m]]
-                    for j in range(max(0, src - kl), min(nu, src + kl + 1)):
-                        a[row, j] += mk * ab[src, j - src + kl]
+                    for near in range(max(0, ej - 1), min(n, ej + 2)):
+                        source = ab[ej, near - ej + 1, unknowns[m]]
+                        for q in range(stride):
+                            a[row, stride * near + q] += mk * source[q]
                     total += mk * rhs[src]
             a[row, row] += 1.0
             total += ambient[ck]
@@ -321,9 +321,7 @@ def interacting_system(
 
 
 @inlined_kernel
-def solve_interacting(
-    ab, rhs, kl, stride, unknowns, components, x, y, z, pi, xs, ys, zs, g, spin, hh, work, stresslets
-):
+def solve_interacting(ab, rhs, unknowns, components, x, y, z, pi, xs, ys, zs, g, spin, hh, work, stresslets):
     """Solve the implicit step with hydrodynamic interaction: the mobility at the elements
     (x, y, z), at the force-torque level or, with ``stresslets`` (a compile-time switch), the
     stresslet level's reduction (``fts_mobility``, in the imposed strain of ``g``); the dense
@@ -355,9 +353,7 @@ def solve_interacting(
     else:
         rpy_mobility(x, y, z, mobility)
         ambient[:] = 0.0
-    interacting_system(
-        ab, rhs, kl, stride, unknowns, components, mobility, ambient, math.pi / pi, xs, ys, zs, g, spin, hh, a, b
-    )
+    interacting_system(ab, rhs, unknowns, components, mobility, ambient, math.pi / pi, xs, ys, zs, g, spin, hh, a, b)
     if not solve_dense(a, b):
         return False
     rhs[:] = b

@@ -1,6 +1,6 @@
 """Linearly implicit schemes: ``li-euler`` and ``li-bdf2`` (the same model as the thesis).
 
-Each step solves one banded saddle-point system for the new velocities V and the contact
+Each step solves one block-tridiagonal saddle-point system for the new velocities V and the contact
 forces: drag, springs and bending are taken implicitly, linearised about the predicted
 positions r* (Newton's first iterate), and the tangential no-slip condition (Eq. 2.24) is
 imposed exactly on the new velocities. With the ``inextensible`` effect the bond springs
@@ -17,11 +17,13 @@ For element i (dimensionless, Eqs. 2.27-2.29), with ``hh`` the position coupling
 
 J is the spring Jacobian, K the bending one, B the contact force map and G = -B^T; the
 applied loads (``fibrerun.kernels.loads``) join the right-hand side at r*. With
-``hydrodynamic_interaction`` the drag terms are left out of the band and the momentum rows
+``hydrodynamic_interaction`` the drag terms are left out of the blocks and the momentum rows
 are multiplied through by the RPY mobility (``fibrerun.kernels.hydrodynamics.interacting_system``),
 taken at the positions the no-slip frames use; the system is then dense, O(N^3) a step.
-Unknowns are ordered per element, [u, v, w, f_t (, f_n)], so the matrix is banded with
-S + 2 sub- and super-diagonals (stride S = 4, or 5 with the axial constraint): O(N) work.
+Unknowns are ordered per element, [u, v, w, f_t (, f_n)], the forces those of the bond after
+the element, so the matrix is block tridiagonal with S x S blocks (stride S = 4, or 5 with the
+axial constraint), solved by block elimination down the chain (``fibrerun.kernels.blocks``,
+which says why pivoting within each block suffices): O(N S^3) work.
 Positions follow as r = r* + hh V, with r* = r_n (li-euler) or (4 r_n - r_n-1) / 3 (li-bdf2,
 whose first step is li-euler). The no-slip condition and its force map use the bond normals
 at the predicted end-of-step positions, r_n (li-euler) or 2 r_n - r_n-1 (li-bdf2): normals
@@ -37,7 +39,7 @@ import numpy as np
 
 from fibrerun._jit import inlined_kernel, kernel
 from fibrerun.kernels.advance import record_singular
-from fibrerun.kernels.banded import band_add, solve_banded, solve_banded_lanes
+from fibrerun.kernels.blocks import block_add, block_storage, make_block_solve, make_block_solve_lanes
 from fibrerun.kernels.bonds import (
     bending_torque,
     contact_row,
@@ -74,12 +76,10 @@ def stride(inextensible: bool) -> int:
 
 
 def system_size(elements: int, inextensible: bool, interaction: bool = False, stresslets: bool = False) -> int:
-    """Length of the flat array holding the band (rows of 3 kl + 1, C-contiguous), the
+    """Length of the flat array holding the blocks (``fibrerun.kernels.blocks``), the
     right-hand side, and with ``interaction`` the dense solve's work."""
     s = stride(inextensible)
-    kl = s + 2
-    nu = s * elements - (s - 3)
-    return nu * (3 * kl + 2) + (interaction_size(nu, elements, stresslets) if interaction else 0)
+    return block_storage(elements, s) + (interaction_size(s * elements, elements, stresslets) if interaction else 0)
 
 
 @functools.cache
@@ -87,8 +87,8 @@ def make_plane_step(bdf2: bool, switches, linear_flow: bool, oscillating: bool, 
     """The planar step of ``make_implicit_step`` in the two parts that one fibre, or each
     lane of a batch (``make_implicit_lanes_advance``), does around its linear solve:
     ``assemble(state, history, ks, kb, work, c, h, second_order, t_new, ab, rhs)`` writes the
-    step's banded system (Eqs. 2.27-2.29 linearised, the no-slip rows, the module's) into a
-    zeroed band ``ab`` and ``rhs`` (a fibre's own, or views of one lane of a batch's) and
+    step's block-tridiagonal system (Eqs. 2.27-2.29 linearised, the no-slip rows, the module's)
+    into zeroed blocks ``ab`` (``fibrerun.kernels.blocks``) and ``rhs`` (a fibre's own, or views of one lane of a batch's) and
     returns hh; ``take(state, history, work, rhs, hh)`` moves the fibre to the solution. One
     source for both, so a lane's numbers are a lone fibre's, bit for bit.
 
@@ -101,11 +101,10 @@ def make_plane_step(bdf2: bool, switches, linear_flow: bool, oscillating: bool, 
     interaction, elongated = switches.hydrodynamic_interaction, switches.elongated
     loaded, load = is_loaded(switches), make_element_load(switches)
     S = stride(inextensible)
-    KL = S + 2
 
     @inlined_kernel
     def assemble(state, history, ks, kb, work, c, h, second_order, t_new, ab, rhs, ratio=1.0):
-        """Write the step of size h ending at t_new into the zeroed band ``ab`` and ``rhs``;
+        """Write the step of size h ending at t_new into the zeroed blocks ``ab`` and ``rhs``;
         returns the position coupling hh (r = r* + hh V)."""
         x, y, theta, u, v, w = state[0], state[1], state[2], state[3], state[4], state[5]
         n = x.size
@@ -162,20 +161,20 @@ def make_plane_step(bdf2: bool, switches, linear_flow: bool, oscillating: bool, 
                 z00, z01, z11, a00, a01, a10, a11 = cylinder_drag_rows(
                     ax, ay, c.drag_parallel, c.drag_perpendicular, ge[0], ge[1], ge[2], ge[3], hh
                 )
-                band_add(ab, KL, b, b, mt + a00)
-                band_add(ab, KL, b, b + 1, a01)
-                band_add(ab, KL, b + 1, b, a10)
-                band_add(ab, KL, b + 1, b + 1, mt + a11)
+                block_add(ab, S, b, b, mt + a00)
+                block_add(ab, S, b, b + 1, a01)
+                block_add(ab, S, b + 1, b, a10)
+                block_add(ab, S, b + 1, b + 1, mt + a11)
             elif linear_flow:
-                band_add(ab, KL, b, b, mt + dt_ - dt_ * hh * g[0])
-                band_add(ab, KL, b, b + 1, -dt_ * hh * g[1])
-                band_add(ab, KL, b + 1, b, -dt_ * hh * g[2])
-                band_add(ab, KL, b + 1, b + 1, mt + dt_ - dt_ * hh * g[3])
+                block_add(ab, S, b, b, mt + dt_ - dt_ * hh * g[0])
+                block_add(ab, S, b, b + 1, -dt_ * hh * g[1])
+                block_add(ab, S, b + 1, b, -dt_ * hh * g[2])
+                block_add(ab, S, b + 1, b + 1, mt + dt_ - dt_ * hh * g[3])
             else:
-                band_add(ab, KL, b, b, mt + dt_)
-                band_add(ab, KL, b, b + 1, -dt_ * hh)
-                band_add(ab, KL, b + 1, b + 1, mt + dt_)
-            band_add(ab, KL, b + 2, b + 2, mr + dr_)
+                block_add(ab, S, b, b, mt + dt_)
+                block_add(ab, S, b, b + 1, -dt_ * hh)
+                block_add(ab, S, b + 1, b + 1, mt + dt_)
+            block_add(ab, S, b + 2, b + 2, mr + dr_)
             if inertia:
                 if variable and second_order:  # C (V - V*) / hh, V* weighted as r*
                     rhs[b] = c.c_tr / hh * (now * u[i] - before * history[3, i])
@@ -225,39 +224,42 @@ def make_plane_step(bdf2: bool, switches, linear_flow: bool, oscillating: bool, 
                 sxy = hh * (s_nn - s_tt) * ex * ey
                 syy = hh * (s_tt + (s_nn - s_tt) * ey * ey)
                 for r0, sign in ((a, 1.0), (bb, -1.0)):
-                    band_add(ab, KL, r0, a, sign * sxx)
-                    band_add(ab, KL, r0, a + 1, sign * sxy)
-                    band_add(ab, KL, r0 + 1, a, sign * sxy)
-                    band_add(ab, KL, r0 + 1, a + 1, sign * syy)
-                    band_add(ab, KL, r0, bb, -sign * sxx)
-                    band_add(ab, KL, r0, bb + 1, -sign * sxy)
-                    band_add(ab, KL, r0 + 1, bb, -sign * sxy)
-                    band_add(ab, KL, r0 + 1, bb + 1, -sign * syy)
+                    block_add(ab, S, r0, a, sign * sxx)
+                    block_add(ab, S, r0, a + 1, sign * sxy)
+                    block_add(ab, S, r0 + 1, a, sign * sxy)
+                    block_add(ab, S, r0 + 1, a + 1, sign * syy)
+                    block_add(ab, S, r0, bb, -sign * sxx)
+                    block_add(ab, S, r0, bb + 1, -sign * sxy)
+                    block_add(ab, S, r0 + 1, bb, -sign * sxy)
+                    block_add(ab, S, r0 + 1, bb + 1, -sign * syy)
             if bending:
                 tq = bending_torque(kb[k], ths[k - 1], ths[k])
                 rhs[a + 2] += tq
                 rhs[bb + 2] -= tq
                 g = hh * kb[k]
-                band_add(ab, KL, a + 2, a + 2, g)
-                band_add(ab, KL, a + 2, bb + 2, -g)
-                band_add(ab, KL, bb + 2, a + 2, -g)
-                band_add(ab, KL, bb + 2, bb + 2, g)
+                block_add(ab, S, a + 2, a + 2, g)
+                block_add(ab, S, a + 2, bb + 2, -g)
+                block_add(ab, S, bb + 2, a + 2, -g)
+                block_add(ab, S, bb + 2, bb + 2, g)
             f = a + 3
             if no_slip:
                 g0, g1, g2, g3, g4, g5 = contact_row(cx[k], cy[k], c.aspect)
                 for col, val in ((a, g0), (a + 1, g1), (a + 2, g2), (bb, g3), (bb + 1, g4), (bb + 2, g5)):
-                    band_add(ab, KL, col, f, val)
-                    band_add(ab, KL, f, col, val)
+                    block_add(ab, S, col, f, val)
+                    block_add(ab, S, f, col, val)
                 rhs[f] = 0.0
             else:
-                band_add(ab, KL, f, f, 1.0)
+                block_add(ab, S, f, f, 1.0)
                 rhs[f] = 0.0
             if inextensible:
                 g_ = a + 4
                 for col, val in ((a, -ex), (a + 1, -ey), (bb, ex), (bb + 1, ey)):
-                    band_add(ab, KL, col, g_, val)
-                    band_add(ab, KL, g_, col, val)
+                    block_add(ab, S, col, g_, val)
+                    block_add(ab, S, g_, col, val)
                 rhs[g_] = (rest - length[k]) / hh
+        for j in range(S * n - S + 3, S * n):  # the last element's bond-force padding: identity rows
+            block_add(ab, S, j, j, 1.0)
+            rhs[j] = 0.0
         return hh
 
     @inlined_kernel
@@ -286,7 +288,7 @@ def make_implicit_step(bdf2: bool, switches, linear_flow: bool, oscillating: boo
     ``-6 pi (u - g r)`` with r = r* + hh V enters the matrix as ``6 pi (1 - hh g)`` and the
     right-hand side as ``6 pi g r*``), in the form ``fibrerun.kernels.advance.make_advance``
     loops over: ``step(state, history, ks, kb, work, system, c, h, t_start, t_end,
-    second_order, ratio)``. ``system`` holds the band, the right-hand side and with
+    second_order, ratio)``. ``system`` holds the blocks, the right-hand side and with
     hydrodynamic interaction the dense solve's work (``system_size``); False if it is singular.
 
     With ``switches.adaptive`` li-bdf2 takes variable-step weights (``make_plane_step``).
@@ -299,18 +301,16 @@ def make_implicit_step(bdf2: bool, switches, linear_flow: bool, oscillating: boo
     assemble, take = make_plane_step(bdf2, switches, linear_flow, oscillating, switches.adaptive and bdf2)
     interaction, stresslets = switches.hydrodynamic_interaction, switches.stresslets
     S = stride(switches.inextensible)
-    KL = S + 2
-    WIDTH = 3 * KL + 1
+    solve = make_block_solve(S, 3)
     UNKNOWNS = np.array([0, 1, 2], dtype=np.int64)  # u, v, w
     COMPONENTS = np.array([0, 1, 5], dtype=np.int64)  # V_x, V_y, w_z of the mobility
 
     @inlined_kernel
     def step(state, history, ks, kb, work, system, c, h, t_start, t_end, second_order, ratio):
         n = state.shape[1]
-        nu = S * n - (S - 3)
-        ab = system[: nu * WIDTH].reshape((nu, WIDTH))
-        rhs = system[nu * WIDTH : nu * (WIDTH + 1)]
-        ab[:, :] = 0.0
+        ab = system[: 3 * S * S * n].reshape((n, 3, S, S))
+        rhs = system[3 * S * S * n : S * n * (3 * S + 1)]
+        ab[:, :, :, :] = 0.0
         hh = assemble(state, history, ks, kb, work, c, h, second_order, t_end, ab, rhs, ratio)
         if interaction:
             gradient = np.zeros((3, 3))
@@ -320,11 +320,11 @@ def make_implicit_step(bdf2: bool, switches, linear_flow: bool, oscillating: boo
             gradient[0, 0], gradient[0, 1], gradient[1, 0], gradient[1, 1], spin[2] = gr
             mx, my = (work[LI_PX], work[LI_PY]) if second_order else (state[0], state[1])
             if not solve_interacting(
-                ab, rhs, KL, S, UNKNOWNS, COMPONENTS, mx[:n], my[:n], zeros, c.pi, work[LI_XS, :n], work[LI_YS, :n],
-                zeros, gradient, spin, hh, system[nu * (WIDTH + 1) :], stresslets,
+                ab, rhs, UNKNOWNS, COMPONENTS, mx[:n], my[:n], zeros, c.pi, work[LI_XS, :n], work[LI_YS, :n],
+                zeros, gradient, spin, hh, system[S * n * (3 * S + 1) :], stresslets,
             ):  # fmt: skip
                 return False
-        elif not solve_banded(ab, rhs, KL, KL):
+        elif not solve(ab, rhs):
             return False
         take(state, history, work, rhs, hh)
         return True
@@ -337,21 +337,20 @@ def make_implicit_lanes_advance(bdf2: bool, switches, linear_flow: bool, oscilla
     """Compile the fixed-step planar advance of ``make_implicit_step`` for a batch of B
     fibres of one N and one time step (stiffness, inertia and stops may differ), as the
     thesis scheme batches its fibres: each step assembles every running fibre's system
-    (``make_plane_step``) into lane l of one lane-minor band, solves all B at once
-    (``solve_banded_lanes``, a vector across the fibres) and moves each fibre on. A fibre's
+    (``make_plane_step``) into lane l of one lane-minor set of blocks, solves all B at once
+    (``make_block_solve_lanes``, a vector across the fibres) and moves each fibre on. A fibre's
     numbers are those of its lone run, bit for bit.
 
     It takes ``(motion, bonds, scratch, consts, log, status, n_steps)``: the lone kernel's
     records (``fibrerun.kernels.records``) with every array stacked on a first axis B,
-    ``consts`` a tuple of the B fibres' ``StepConstants``, ``scratch.system`` the band
-    (nu, 3 KL + 1, B) then the right-hand sides (nu, B) flat, and ``status`` (B,) the fibres'
+    ``consts`` a tuple of the B fibres' ``StepConstants``, ``scratch.system`` the blocks
+    (N, 3, S, S, B) then the right-hand sides (N S, B) flat, and ``status`` (B,) the fibres'
     codes. It steps the fibres whose status is RUNNING, at most ``n_steps`` times, and returns
     once one of them ends.
     """
     assemble, take = make_plane_step(bdf2, switches, linear_flow, oscillating)
     S = stride(switches.inextensible)
-    KL = S + 2
-    WIDTH = 3 * KL + 1
+    solve = make_block_solve_lanes(S, 3)
 
     @kernel
     def advance(motion, bonds, scratch, consts, log, status, n_steps):
@@ -365,13 +364,12 @@ def make_implicit_lanes_advance(bdf2: bool, switches, linear_flow: bool, oscilla
         )
         orient, counters, crossing_t, crossing_defl, extremes, failure = log
         lanes, _, n = state.shape
-        nu = S * n - (S - 3)
-        ab = system[: nu * WIDTH * lanes].reshape((nu, WIDTH, lanes))
-        rhs = system[nu * WIDTH * lanes : nu * (WIDTH + 1) * lanes].reshape((nu, lanes))
+        ab = system[: 3 * S * S * n * lanes].reshape((n, 3, S, S, lanes))
+        rhs = system[3 * S * S * n * lanes : S * n * (3 * S + 1) * lanes].reshape((S * n, lanes))
         hh = np.zeros(lanes)
         solved = np.ones(lanes, dtype=np.bool_)
         for _ in range(n_steps):
-            ab[:, :, :] = 0.0
+            ab[:, :, :, :, :] = 0.0
             for lane in range(lanes):
                 if status[lane] == RUNNING:
                     c = consts[lane]
@@ -379,13 +377,13 @@ def make_implicit_lanes_advance(bdf2: bool, switches, linear_flow: bool, oscilla
                     second_order = bdf2 and counters[lane, HISTORY_STEPS] > 0
                     hh[lane] = assemble(
                         state[lane], history[lane], ks[lane], kb[lane], work[lane], c, c.dt, second_order,
-                        step * c.dt, ab[:, :, lane], rhs[:, lane],
+                        step * c.dt, ab[:, :, :, :, lane], rhs[:, lane],
                     )  # fmt: skip
                 else:  # an ended fibre's lane solves the identity: finite, and ignored
-                    for i in range(nu):
-                        ab[i, KL, lane] = 1.0
+                    for i in range(S * n):
+                        block_add(ab[:, :, :, :, lane], S, i, i, 1.0)
                         rhs[i, lane] = 0.0
-            solve_banded_lanes(ab, rhs, KL, KL, solved)
+            solve(ab, rhs, solved)
             ended = False
             for lane in range(lanes):
                 if status[lane] != RUNNING:

@@ -4,9 +4,8 @@
 The same model and linearisation as in the plane, with the 3-D forces of
 ``fibrerun.kernels.bonds3d``: per element the unknowns are [w (3), V (3), f_1, f_2 (, f_n)],
 the angular velocity, the velocity and the no-slip forces of the contact after it in the
-tangent basis (t1, t2) (and the axial force of an inextensible bond), so the matrix is banded
-with S + 2 sub- and super-diagonals (stride S = 8 or 9; the order [V, w, ...] would need S + 5,
-and the banded solve's work goes as their square): O(N) work. For element i, with
+tangent basis (t1, t2) (and the axial force of an inextensible bond), so the matrix is block
+tridiagonal with S x S blocks (stride S = 8 or 9; ``fibrerun.kernels.blocks``): O(N S^3) work. For element i, with
 ``hh`` and ``gamma`` as in the plane and g the flow's gradient:
 
     (gamma C_tr / h + 6 pi) V_i - 6 pi hh g V_i - hh (J V)_i - (B f)_i = inertia + 6 pi g r*_i + F^s_i(r*)
@@ -28,7 +27,7 @@ import math
 import numpy as np
 
 from fibrerun._jit import inlined_kernel, kernel
-from fibrerun.kernels.banded import band_add, solve_banded_inlined
+from fibrerun.kernels.blocks import block_add, block_storage, make_block_solve
 from fibrerun.kernels.bonds import spring_force, spring_stiffness
 from fibrerun.kernels.bonds3d import bending_jacobian_3d, bending_torque_3d, tangent_basis
 from fibrerun.kernels.contacts import C_DVV, C_DVW, C_DWW, C_FX, C_K, C_KU, C_TX, SYMMETRIC
@@ -81,12 +80,10 @@ def stride_3d(inextensible: bool) -> int:
 
 
 def system_size_3d(elements: int, inextensible: bool, interaction: bool = False, stresslets: bool = False) -> int:
-    """Length of the flat array holding the band, the right-hand side, and with
+    """Length of the flat array holding the blocks, the right-hand side, and with
     ``interaction`` the dense solve's work, in 3-D."""
     s = stride_3d(inextensible)
-    kl = s + 2
-    nu = s * elements - (s - 6)
-    return nu * (3 * kl + 2) + (interaction_size(nu, elements, stresslets) if interaction else 0)
+    return block_storage(elements, s) + (interaction_size(s * elements, elements, stresslets) if interaction else 0)
 
 
 @kernel
@@ -113,7 +110,7 @@ def _turn(qw, qx, qy, qz, ax, ay, az):
 
 
 @inlined_kernel
-def add_contact_loads(ab, rhs, kl, b, work, i, hh):
+def add_contact_loads(ab, rhs, size, b, work, i, hh):
     """Element i's contact loads (``work`` rows from I3_CONTACT, ``fibrerun.kernels.contacts``)
     in its rows of the system, unknowns [w, V] from b: the force, hh k n n v_j (the partners'
     motion) and the torque on the right, and on the left hh k n n (r = r* + hh V) and the
@@ -125,15 +122,15 @@ def add_contact_loads(ab, rhs, kl, b, work, i, hh):
         r, col = SYMMETRIC[q]
         kv = hh * work[I3_CONTACT + C_K + q, i] + work[I3_CONTACT + C_DVV + q, i]
         kw = work[I3_CONTACT + C_DWW + q, i]
-        band_add(ab, kl, b + 3 + r, b + 3 + col, kv)
-        band_add(ab, kl, b + r, b + col, kw)
+        block_add(ab, size, b + 3 + r, b + 3 + col, kv)
+        block_add(ab, size, b + r, b + col, kw)
         if r != col:
-            band_add(ab, kl, b + 3 + col, b + 3 + r, kv)
-            band_add(ab, kl, b + col, b + r, kw)
+            block_add(ab, size, b + 3 + col, b + 3 + r, kv)
+            block_add(ab, size, b + col, b + r, kw)
     ax, ay, az = work[I3_CONTACT + C_DVW, i], work[I3_CONTACT + C_DVW + 1, i], work[I3_CONTACT + C_DVW + 2, i]
     for r, col, value in ((0, 1, -az), (0, 2, ay), (1, 0, az), (1, 2, -ax), (2, 0, -ay), (2, 1, ax)):
-        band_add(ab, kl, b + 3 + r, b + col, -value)
-        band_add(ab, kl, b + r, b + 3 + col, value)
+        block_add(ab, size, b + 3 + r, b + col, -value)
+        block_add(ab, size, b + r, b + 3 + col, value)
 
 
 @functools.cache
@@ -152,8 +149,7 @@ def make_implicit_step_3d(bdf2: bool, switches, oscillating: bool):
     contacts = switches.contacts
     loaded, load = is_loaded(switches), make_element_load(switches)
     S = stride_3d(inextensible)
-    KL = S + 2
-    WIDTH = 3 * KL + 1
+    solve = make_block_solve(S, 6, sparse=True)
     UNKNOWNS = np.arange(6, dtype=np.int64)  # w, V
     COMPONENTS = np.array([3, 4, 5, 0, 1, 2], dtype=np.int64)  # their places in the mobility
 
@@ -161,9 +157,8 @@ def make_implicit_step_3d(bdf2: bool, switches, oscillating: bool):
     def step(state, history, ks, kb, work, system, c, h, t_start, t_end, second_order, ratio):
         n = state.shape[1]
         rest = 2.0 * c.aspect  # the bonds' rest length
-        nu = S * n - (S - 6)
-        ab = system[: nu * WIDTH].reshape((nu, WIDTH))
-        rhs = system[nu * WIDTH : nu * (WIDTH + 1)]
+        ab = system[: 3 * S * S * n].reshape((n, 3, S, S))
+        rhs = system[3 * S * S * n : S * n * (3 * S + 1)]
         g = flow_now_3d(c, t_end, oscillating)
         hh = 2.0 * h / 3.0 if second_order else h
         gamma = 1.5 if second_order else 1.0
@@ -207,7 +202,10 @@ def make_implicit_step_3d(bdf2: bool, switches, oscillating: bool):
             (
                 work[I3_T1X, k], work[I3_T1Y, k], work[I3_T1Z, k], work[I3_T2X, k], work[I3_T2Y, k], work[I3_T2Z, k],
             ) = tangent_basis(cx, cy, cz)  # fmt: skip
-        ab[:, :] = 0.0
+        ab[:, :, :, :] = 0.0
+        for j in range(S * n - S + 6, S * n):  # the last element's bond-force padding: identity rows
+            block_add(ab, S, j, j, 1.0)
+            rhs[j] = 0.0
         for i in range(n):
             b = S * i
             for r in range(3):
@@ -216,8 +214,8 @@ def make_implicit_step_3d(bdf2: bool, switches, oscillating: bool):
                     if r == col:
                         value += mt + dt_
                     if value != 0.0:
-                        band_add(ab, KL, b + 3 + r, b + 3 + col, value)
-                band_add(ab, KL, b + r, b + r, mr + dr_)
+                        block_add(ab, S, b + 3 + r, b + 3 + col, value)
+                block_add(ab, S, b + r, b + r, mr + dr_)
                 if inertia:
                     if second_order:
                         rhs[b + 3 + r] = c.c_tr / (2.0 * h) * (4.0 * state[VX + r, i] - history[VX + r, i])
@@ -237,7 +235,7 @@ def make_implicit_step_3d(bdf2: bool, switches, oscillating: bool):
                 for r in range(3):
                     rhs[b + 3 + r] += load_force[r]
             if contacts:  # the partners' share explicit, the element's own implicit (kernels.contacts)
-                add_contact_loads(ab, rhs, KL, b, work, i, hh)
+                add_contact_loads(ab, rhs, S, b, work, i, hh)
         for k in range(1, n):
             a = S * (k - 1)
             bb = S * k
@@ -251,10 +249,10 @@ def make_implicit_step_3d(bdf2: bool, switches, oscillating: bool):
                     rhs[a + 3 + r] -= fs * nvec[r]
                     for col in range(3):
                         stiff = hh * ((s_nn - s_tt) * nvec[r] * nvec[col] + (s_tt if r == col else 0.0))
-                        band_add(ab, KL, a + 3 + r, a + 3 + col, stiff)
-                        band_add(ab, KL, a + 3 + r, bb + 3 + col, -stiff)
-                        band_add(ab, KL, bb + 3 + r, a + 3 + col, -stiff)
-                        band_add(ab, KL, bb + 3 + r, bb + 3 + col, stiff)
+                        block_add(ab, S, a + 3 + r, a + 3 + col, stiff)
+                        block_add(ab, S, a + 3 + r, bb + 3 + col, -stiff)
+                        block_add(ab, S, bb + 3 + r, a + 3 + col, -stiff)
+                        block_add(ab, S, bb + 3 + r, bb + 3 + col, stiff)
             if bending:
                 lx, ly, lz = work[I3_DX, k - 1], work[I3_DY, k - 1], work[I3_DZ, k - 1]
                 rx, ry, rz = work[I3_DX, k], work[I3_DY, k], work[I3_DZ, k]
@@ -264,10 +262,10 @@ def make_implicit_step_3d(bdf2: bool, switches, oscillating: bool):
                     rhs[a + r] += tq[r]
                     rhs[bb + r] -= tq[r]
                     for col in range(3):
-                        band_add(ab, KL, a + r, a + col, -hh * jac[0, r, col])
-                        band_add(ab, KL, a + r, bb + col, -hh * jac[1, r, col])
-                        band_add(ab, KL, bb + r, a + col, hh * jac[0, r, col])
-                        band_add(ab, KL, bb + r, bb + col, hh * jac[1, r, col])
+                        block_add(ab, S, a + r, a + col, -hh * jac[0, r, col])
+                        block_add(ab, S, a + r, bb + col, -hh * jac[1, r, col])
+                        block_add(ab, S, bb + r, a + col, hh * jac[0, r, col])
+                        block_add(ab, S, bb + r, bb + col, hh * jac[1, r, col])
             for m in range(2):
                 f = a + 6 + m
                 if no_slip:
@@ -278,17 +276,17 @@ def make_implicit_step_3d(bdf2: bool, switches, oscillating: bool):
                         t, u = u, (-t[0], -t[1], -t[2])
                     for r in range(3):
                         for col, value in ((a + 3 + r, -t[r]), (a + r, -u[r]), (bb + 3 + r, t[r]), (bb + r, -u[r])):
-                            band_add(ab, KL, col, f, value)
-                            band_add(ab, KL, f, col, value)
+                            block_add(ab, S, col, f, value)
+                            block_add(ab, S, f, col, value)
                 else:
-                    band_add(ab, KL, f, f, 1.0)
+                    block_add(ab, S, f, f, 1.0)
                 rhs[f] = 0.0
             if inextensible:
                 f = a + 8
                 for r in range(3):
                     for col, value in ((a + 3 + r, -nvec[r]), (bb + 3 + r, nvec[r])):
-                        band_add(ab, KL, col, f, value)
-                        band_add(ab, KL, f, col, value)
+                        block_add(ab, S, col, f, value)
+                        block_add(ab, S, f, col, value)
                 rhs[f] = (rest - work[I3_LEN, k]) / hh
         if interaction:
             gradient = np.empty((3, 3))
@@ -298,12 +296,12 @@ def make_implicit_step_3d(bdf2: bool, switches, oscillating: bool):
                 for col in range(3):
                     gradient[r, col] = g[3 * r + col]
             if not solve_interacting(
-                ab, rhs, KL, S, UNKNOWNS, COMPONENTS, work[I3_PX, :n], work[I3_PY, :n], work[I3_PZ, :n], c.pi,
-                work[I3_XS, :n], work[I3_YS, :n], work[I3_ZS, :n], gradient, spin, hh, system[nu * (WIDTH + 1) :],
+                ab, rhs, UNKNOWNS, COMPONENTS, work[I3_PX, :n], work[I3_PY, :n], work[I3_PZ, :n], c.pi,
+                work[I3_XS, :n], work[I3_YS, :n], work[I3_ZS, :n], gradient, spin, hh, system[S * n * (3 * S + 1) :],
                 stresslets,
             ):  # fmt: skip
                 return False
-        elif not solve_banded_inlined(ab, rhs, KL, KL):
+        elif not solve(ab, rhs):
             return False
         if bdf2:
             history[:, :] = state

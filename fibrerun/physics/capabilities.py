@@ -97,8 +97,8 @@ def _drag_bound(c: ElementConstants) -> dict[str, float]:
 
 
 def _interaction_cost(elements: int) -> float:
-    """x(1 + N^2 / 20): the dense solve, O(N^3) a step against the banded O(N); measured x175 at
-    N = 60 and x600 at N = 140 in the plane (``benchmarks/bench_interaction.py``)."""
+    """x(1 + N^2 / 20): the dense solve, O(N^3) a step against the block-tridiagonal O(N); measured
+    x175 at N = 60 and x600 at N = 140 in the plane, against the banded solve the block one replaced (``benchmarks/bench_interaction.py``)."""
     return 1.0 + elements * elements / 20.0
 
 
@@ -263,7 +263,7 @@ CAPABILITIES: tuple[Capability, ...] = (
         refusal=Refusal(scheme="inextensible bonds need an implicit scheme (li-euler or li-bdf2)"),
         excludes=(("stretching", ""),),
         cost=1.27,
-        scratch="one more unknown per element in the banded system (the axial force)",
+        scratch="one more unknown per element in the block-tridiagonal system (the axial force)",
     ),
     Capability(
         "bending",
@@ -355,7 +355,7 @@ CAPABILITIES: tuple[Capability, ...] = (
     Capability(
         "suspension",
         "M fibres in a periodic box, Lees-Edwards in simple shear, placed by random sequential addition "
-        "(``fibrerun.simulation.suspension``); each fibre steps with its own banded implicit solve",
+        "(``fibrerun.simulation.suspension``); each fibre steps with its own block-tridiagonal implicit solve",
         key="suspension",
         set_by=lambda scene, space, motion: scene.suspension is not None,
         label="a suspension",

@@ -277,15 +277,17 @@ class _OneFibreScheme(Scheme):
 
 
 class ImplicitScheme(_OneFibreScheme):
-    """li-euler and li-bdf2: one banded saddle-point solve a step, fixed or adaptive steps;
+    """li-euler and li-bdf2: one block-tridiagonal saddle-point solve a step, fixed or adaptive steps;
     planar fibres at fixed steps batch into blocks of ``LANE_BLOCK`` (one solve for all)."""
 
     name = "implicit"
     space3d = False
     block_min = LANE_BLOCK - 1
-    """A block solves all its lanes whoever still runs: against lone runs, a block of 8 takes
-    0.85 of the time a fibre at N = 20 and 0.91 at N = 60, of 6 already 1.10 and 1.18
-    (``benchmarks/bench_regimes.py``)."""
+    """A block solves all its lanes whoever still runs. With the banded solve a block of 8 took
+    0.85 of the lone runs' time at N = 20 and 0.91 at N = 60 (of 6, 1.10 and 1.18); with the
+    block-tridiagonal solve, whose lone runs take 0.51 to 0.59 of the banded ones', it takes
+    0.83 to 0.90 of them (``benchmarks/bench_implicit.py``): a fibre in a block steps in 0.53 to
+    0.64 of the time it did in a banded block."""
 
     def batch_key(self, resolved: ResolvedScene) -> tuple | None:
         """What must agree within a batch: the kernel, N, dt and the frames; the fibre, fluid,
@@ -375,7 +377,9 @@ class Implicit3DScheme(ImplicitScheme):
     frame_rows = SPACE_FRAME_ROWS
     interleave = 1
     """The banded solve's rows (20 to 30 entries in 3-D) ran one vector iteration of 16 and a
-    scalar rest; li-bdf2 at N = 40, 735 -> 673 ns per element-step (``bench_space.py``)."""
+    scalar rest; li-bdf2 at N = 40, 735 -> 673 ns per element-step (``bench_space.py``). The
+    block solve that replaced it is a kernel of its own; with it, interleaved runs with and
+    without this setting differed by less than the VM's drift."""
 
 
 class RigidScheme(_OneFibreScheme):

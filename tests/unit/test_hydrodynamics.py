@@ -12,6 +12,7 @@ from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
 from fibrerun.analysis.multiblob import calibrated_chain, reference_chains
+from fibrerun.kernels.blocks import block_add
 from fibrerun.kernels.dense import solve_dense
 from fibrerun.kernels.hydrodynamics import (
     STRESSLET_BASIS,
@@ -147,21 +148,22 @@ def test_the_stored_reference_is_what_the_multiblob_solver_computes():
 def test_the_interacting_solve_is_the_resistance_form_solved_by_numpy(chain, hh, seed, stresslets):
     """``solve_interacting`` multiplies the momentum rows through by M; solving the resistance
     form ``(P + R (I - hh g)) x = r0 + R (U(r*) + u_s)`` with R = M^-1 by NumPy must give the
-    same x. The band is random (well conditioned), with the planar unknowns [u, v, w, f] per
-    element. At the stresslet level M and u_s are the grand mobility's reduction, built here
+    same x. The block-tridiagonal system is random (well conditioned), with the planar
+    unknowns [u, v, w, f] per element. At the stresslet level M and u_s are the grand mobility's reduction, built here
     from its blocks by NumPy."""
     centres = _centres(chain, planar=True)
     assume(min(np.linalg.norm(a - b) for i, a in enumerate(centres) for b in centres[:i]) > 0.05)
     n = len(centres)
     rng = np.random.default_rng(seed)
-    stride, kl = 4, 6
-    nu = stride * n - 1
+    stride = 4
+    nu = stride * n
     dense = rng.normal(size=(nu, nu)) + 4.0 * nu * np.eye(nu)
-    dense[np.abs(np.subtract.outer(np.arange(nu), np.arange(nu))) > kl] = 0.0
-    ab = np.zeros((nu, 3 * kl + 1))
+    dense[np.abs(np.subtract.outer(np.arange(nu) // stride, np.arange(nu) // stride)) > 1] = 0.0
+    ab = np.zeros((n, 3, stride, stride))
     for i in range(nu):
-        for j in range(max(0, i - kl), min(nu, i + kl + 1)):
-            ab[i, j - i + kl] = dense[i, j]
+        for j in range(nu):
+            if abs(i // stride - j // stride) <= 1:
+                block_add(ab, stride, i, j, dense[i, j])
     rhs = rng.normal(size=nu)
     gradient = np.zeros((3, 3))
     gradient[:2, :2] = rng.normal(size=(2, 2))
@@ -201,8 +203,6 @@ def test_the_interacting_solve_is_the_resistance_form_solved_by_numpy(chain, hh,
     ok = solve_interacting(
         ab,
         rhs,
-        kl,
-        stride,
         unknowns,
         components,
         centres[:, 0].copy(),
