@@ -39,7 +39,7 @@ from fibrerun.kernels.layout import (
     WY,
     WZ,
 )
-from fibrerun.kernels.stepping import DIVERGED, RUNNING, after_step, count_quiet_step, quiet_step
+from fibrerun.kernels.stepping import DIVERGED, RUNNING, after_step, copy_rows, count_quiet_step, quiet_step
 
 SINGULAR = 3.0  # failure quantity: the step could not be taken (a singular linear system)
 
@@ -132,8 +132,8 @@ def make_advance(step, space3d: bool, adaptive: bool = False, multistep: bool = 
         scale = 1.0 / (c.tol * 2.0 * c.aspect * n)
         while t < t_stop - 1e-12 * max(1.0, t_stop):
             h = min(h, t_stop - t)
-            start[:, :] = state
-            history0[:, :] = history
+            copy_rows(start, state)
+            copy_rows(history0, history)
             second = multistep and counters[HISTORY_STEPS] > 0
             last = orient[ORIENT_H_LAST]
             # one step of h, then two of h/2 from the same start, through one call site: Numba
@@ -148,9 +148,9 @@ def make_advance(step, space3d: bool, adaptive: bool = False, multistep: bool = 
                 if not one_step(size, bdf2, t0, t1, ratio):
                     return fail_singular(t + h)
                 if part == 0:
-                    coarse[:, :] = state
-                    state[:, :] = start
-                    history[:, :] = history0
+                    copy_rows(coarse, state)
+                    copy_rows(state, start)
+                    copy_rows(history, history0)
             err = 0.0
             for i in range(n):
                 err = max(err, abs(x[i] - coarse[0, i]), abs(y[i] - coarse[1, i]))
@@ -175,8 +175,8 @@ def make_advance(step, space3d: bool, adaptive: bool = False, multistep: bool = 
                 if code != RUNNING:
                     return code
             else:
-                state[:, :] = start
-                history[:, :] = history0
+                copy_rows(state, start)
+                copy_rows(history, history0)
                 counters[REJECTED] += 1
                 h *= max(0.2, growth(err))
                 orient[ORIENT_H] = h

@@ -356,5 +356,6 @@ def solve_interacting(ab, rhs, unknowns, components, x, y, z, pi, xs, ys, zs, g,
     interacting_system(ab, rhs, unknowns, components, mobility, ambient, math.pi / pi, xs, ys, zs, g, spin, hh, a, b)
     if not solve_dense(a, b):
         return False
-    rhs[:] = b
+    for i in range(rhs.size):  # a loop: a slice copy compiles a shape check and its message
+        rhs[i] = b[i]
     return True

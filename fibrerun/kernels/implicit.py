@@ -63,11 +63,20 @@ from fibrerun.kernels.layout import (
     LI_THS,
     LI_XS,
     LI_YS,
+    QUARTERS,
     STEPS,
 )
 from fibrerun.kernels.loads import loaded as is_loaded
 from fibrerun.kernels.loads import make_element_load
-from fibrerun.kernels.stepping import DIVERGED, RUNNING, after_step, flow_now
+from fibrerun.kernels.stepping import (
+    DIVERGED,
+    RUNNING,
+    after_step,
+    copy_rows,
+    count_quiet_step,
+    flow_now,
+    quiet_step,
+)
 
 
 def stride(inextensible: bool) -> int:
@@ -268,7 +277,7 @@ def make_plane_step(bdf2: bool, switches, linear_flow: bool, oscillating: bool, 
         x, y, theta, u, v, w = state[0], state[1], state[2], state[3], state[4], state[5]
         xs, ys, ths = work[LI_XS], work[LI_YS], work[LI_THS]
         if bdf2:
-            history[:, :] = state
+            copy_rows(history, state)
         for i in range(x.size):
             b = S * i
             u[i], v[i], w[i] = rhs[b], rhs[b + 1], rhs[b + 2]
@@ -398,8 +407,13 @@ def make_implicit_lanes_advance(bdf2: bool, switches, linear_flow: bool, oscilla
                 fibre = state[lane]
                 take(fibre, history[lane], work[lane], rhs[:, lane], hh[lane])
                 counters[lane, HISTORY_STEPS] += 1
+                x, y = fibre[0], fibre[1]
+                ex, ey = x[x.size - 1] - x[0], y[y.size - 1] - y[0]
+                if quiet_step(ex, ey, counters[lane, STEPS], counters[lane, QUARTERS], c):
+                    count_quiet_step(ex, ey, orient[lane], counters[lane])
+                    continue
                 code = after_step(
-                    fibre[0], fibre[1], fibre[2], fibre[3], fibre[4], fibre[5], t, c.dt, c, orient[lane],
+                    x, y, fibre[2], fibre[3], fibre[4], fibre[5], t, c.dt, c, orient[lane],
                     counters[lane], crossing_t[lane], crossing_defl[lane], extremes[lane], failure[lane],
                 )  # fmt: skip
                 if code != RUNNING:

@@ -71,7 +71,7 @@ from fibrerun.kernels.layout import (
 from fibrerun.kernels.loads import loaded as is_loaded
 from fibrerun.kernels.loads import make_element_load
 from fibrerun.kernels.rotation import element_axis, half_turn_libm, turned
-from fibrerun.kernels.stepping import flow_now_3d
+from fibrerun.kernels.stepping import copy_rows, flow_now_3d
 
 
 def stride_3d(inextensible: bool) -> int:
@@ -304,7 +304,7 @@ def make_implicit_step_3d(bdf2: bool, switches, oscillating: bool):
         elif not solve(ab, rhs):
             return False
         if bdf2:
-            history[:, :] = state
+            copy_rows(history, state)
         for i in range(n):
             b = S * i
             for r in range(3):

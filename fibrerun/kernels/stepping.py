@@ -8,7 +8,7 @@ from __future__ import annotations
 import math
 from typing import NamedTuple
 
-from fibrerun._jit import inlined_kernel
+from fibrerun._jit import inlined_kernel, kernel
 from fibrerun.kernels.geometry import chord_deflection
 from fibrerun.kernels.guard import check_and_record
 from fibrerun.kernels.orientation import quarter_passed, track_quarters, unwrapped_orientation
@@ -17,6 +17,17 @@ from fibrerun.kernels.orientation import quarter_passed, track_quarters, unwrapp
 RUNNING = 0
 STOPPED = 1
 DIVERGED = 2
+
+
+@kernel
+def copy_rows(target, source):
+    """``target[:, :] = source`` for two arrays of one shape, as loops. Numba compiles a slice
+    assignment between arrays with a shape check whose error message it formats in compiled
+    code, a second or more of compile time at every site of every kernel that inlines it; this
+    kernel is compiled once."""
+    for r in range(target.shape[0]):
+        for i in range(target.shape[1]):
+            target[r, i] = source[r, i]
 
 
 class StepConstants(NamedTuple):
@@ -113,7 +124,7 @@ def count_quiet_step(ex, ey, orient, counters):
     orient[1] = ey
 
 
-@inlined_kernel
+@kernel
 def after_step(
     x,
     y,
@@ -139,9 +150,13 @@ def after_step(
     (``guard.check_and_record``); its orientation phi is that of the end-to-end vector's
     projection on the x-y plane, as Jeffery's.
 
-    Inlined: as a call it cost about 150 ns a step whatever its body (13 arrays go in). The
-    thesis scheme does the same per fibre of a batch, with a first pass that skips the
-    fibres far from any event (``fibrerun.kernels.thesis``).
+    A compiled call, not inlined: a call costs about 150 ns whatever its body (13 arrays go in),
+    but its callers make it only on the steps that ``quiet_step`` does not skip (a quarter turn
+    passed, the stop's quarter reached, a guard check due: one step in ``monitor_every`` or
+    fewer), and compiled once it is not compiled again into every kernel (inlined, it took a
+    second of each kernel's compile time). The thesis scheme does the same per fibre of a
+    batch, with a first pass that skips the fibres far from any event
+    (``fibrerun.kernels.thesis``).
     """
     n = x.size
     counters[0] += 1
