@@ -61,9 +61,37 @@ def _subtract(target, factor, source):
         target[lane] -= factor[lane] * source[lane]
 
 
+@inlined_kernel
+def identity_rows(blocks, rhs, size, first, last):
+    """Rows ``first`` to ``last - 1`` of a zeroed system made rows of the identity, with a zero
+    right-hand side: the last element's bond-force padding, or an ended lane's whole system."""
+    for i in range(first, last):
+        block_add(blocks, size, i, i, 1.0)
+        rhs[i] = 0.0
+
+
 def block_storage(elements: int, size: int) -> int:
-    """Length of the flat array for the blocks and the right-hand side of n elements."""
+    """Length of the flat array for the blocks and the right-hand side of n elements (then,
+    from there, whatever else the caller keeps in it)."""
     return elements * size * (3 * size + 1)
+
+
+@inlined_kernel
+def block_system(system, elements, size):
+    """The blocks (n, 3, size, size) and the right-hand side (n size,) at the start of the flat
+    ``system``, and the rest of it."""
+    end = 3 * size * size * elements
+    blocks = system[:end].reshape((elements, 3, size, size))
+    return blocks, system[end : end + size * elements], system[end + size * elements :]
+
+
+@inlined_kernel
+def block_system_lanes(system, elements, size, lanes):
+    """``block_system`` for ``lanes`` systems, lane-minor: blocks (n, 3, size, size, B) and
+    right-hand sides (n size, B)."""
+    end = 3 * size * size * elements * lanes
+    blocks = system[:end].reshape((elements, 3, size, size, lanes))
+    return blocks, system[end : end + size * elements * lanes].reshape((size * elements, lanes))
 
 
 @functools.cache

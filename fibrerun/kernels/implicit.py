@@ -39,7 +39,15 @@ import numpy as np
 
 from fibrerun._jit import inlined_kernel, kernel
 from fibrerun.kernels.advance import record_singular
-from fibrerun.kernels.blocks import block_add, block_storage, make_block_solve, make_block_solve_lanes
+from fibrerun.kernels.blocks import (
+    block_add,
+    block_storage,
+    block_system,
+    block_system_lanes,
+    identity_rows,
+    make_block_solve,
+    make_block_solve_lanes,
+)
 from fibrerun.kernels.bonds import (
     bending_torque,
     contact_row,
@@ -266,9 +274,7 @@ def make_plane_step(bdf2: bool, switches, linear_flow: bool, oscillating: bool, 
                     block_add(ab, S, col, g_, val)
                     block_add(ab, S, g_, col, val)
                 rhs[g_] = (rest - length[k]) / hh
-        for j in range(S * n - S + 3, S * n):  # the last element's bond-force padding: identity rows
-            block_add(ab, S, j, j, 1.0)
-            rhs[j] = 0.0
+        identity_rows(ab, rhs, S, S * n - S + 3, S * n)  # the last element's bond-force padding
         return hh
 
     @inlined_kernel
@@ -317,8 +323,7 @@ def make_implicit_step(bdf2: bool, switches, linear_flow: bool, oscillating: boo
     @inlined_kernel
     def step(state, history, ks, kb, work, system, c, h, t_start, t_end, second_order, ratio):
         n = state.shape[1]
-        ab = system[: 3 * S * S * n].reshape((n, 3, S, S))
-        rhs = system[3 * S * S * n : S * n * (3 * S + 1)]
+        ab, rhs, dense_work = block_system(system, n, S)
         ab[:, :, :, :] = 0.0
         hh = assemble(state, history, ks, kb, work, c, h, second_order, t_end, ab, rhs, ratio)
         if interaction:
@@ -330,7 +335,7 @@ def make_implicit_step(bdf2: bool, switches, linear_flow: bool, oscillating: boo
             mx, my = (work[LI_PX], work[LI_PY]) if second_order else (state[0], state[1])
             if not solve_interacting(
                 ab, rhs, UNKNOWNS, COMPONENTS, mx[:n], my[:n], zeros, c.pi, work[LI_XS, :n], work[LI_YS, :n],
-                zeros, gradient, spin, hh, system[S * n * (3 * S + 1) :], stresslets,
+                zeros, gradient, spin, hh, dense_work, stresslets,
             ):  # fmt: skip
                 return False
         elif not solve(ab, rhs):
@@ -373,8 +378,7 @@ def make_implicit_lanes_advance(bdf2: bool, switches, linear_flow: bool, oscilla
         )
         orient, counters, crossing_t, crossing_defl, extremes, failure = log
         lanes, _, n = state.shape
-        ab = system[: 3 * S * S * n * lanes].reshape((n, 3, S, S, lanes))
-        rhs = system[3 * S * S * n * lanes : S * n * (3 * S + 1) * lanes].reshape((S * n, lanes))
+        ab, rhs = block_system_lanes(system, n, S, lanes)
         hh = np.zeros(lanes)
         solved = np.ones(lanes, dtype=np.bool_)
         for _ in range(n_steps):
@@ -389,9 +393,7 @@ def make_implicit_lanes_advance(bdf2: bool, switches, linear_flow: bool, oscilla
                         step * c.dt, ab[:, :, :, :, lane], rhs[:, lane],
                     )  # fmt: skip
                 else:  # an ended fibre's lane solves the identity: finite, and ignored
-                    for i in range(S * n):
-                        block_add(ab[:, :, :, :, lane], S, i, i, 1.0)
-                        rhs[i, lane] = 0.0
+                    identity_rows(ab[:, :, :, :, lane], rhs[:, lane], S, 0, S * n)
             solve(ab, rhs, solved)
             ended = False
             for lane in range(lanes):

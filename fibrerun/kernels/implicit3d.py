@@ -27,7 +27,7 @@ import math
 import numpy as np
 
 from fibrerun._jit import inlined_kernel, kernel
-from fibrerun.kernels.blocks import block_add, block_storage, make_block_solve
+from fibrerun.kernels.blocks import block_add, block_storage, block_system, identity_rows, make_block_solve
 from fibrerun.kernels.bonds import spring_force, spring_stiffness
 from fibrerun.kernels.bonds3d import bending_jacobian_3d, bending_torque_3d, tangent_basis
 from fibrerun.kernels.contacts import C_DVV, C_DVW, C_DWW, C_FX, C_K, C_KU, C_TX, SYMMETRIC
@@ -157,8 +157,7 @@ def make_implicit_step_3d(bdf2: bool, switches, oscillating: bool):
     def step(state, history, ks, kb, work, system, c, h, t_start, t_end, second_order, ratio):
         n = state.shape[1]
         rest = 2.0 * c.aspect  # the bonds' rest length
-        ab = system[: 3 * S * S * n].reshape((n, 3, S, S))
-        rhs = system[3 * S * S * n : S * n * (3 * S + 1)]
+        ab, rhs, dense_work = block_system(system, n, S)
         g = flow_now_3d(c, t_end, oscillating)
         hh = 2.0 * h / 3.0 if second_order else h
         gamma = 1.5 if second_order else 1.0
@@ -203,9 +202,7 @@ def make_implicit_step_3d(bdf2: bool, switches, oscillating: bool):
                 work[I3_T1X, k], work[I3_T1Y, k], work[I3_T1Z, k], work[I3_T2X, k], work[I3_T2Y, k], work[I3_T2Z, k],
             ) = tangent_basis(cx, cy, cz)  # fmt: skip
         ab[:, :, :, :] = 0.0
-        for j in range(S * n - S + 6, S * n):  # the last element's bond-force padding: identity rows
-            block_add(ab, S, j, j, 1.0)
-            rhs[j] = 0.0
+        identity_rows(ab, rhs, S, S * n - S + 6, S * n)  # the last element's bond-force padding
         for i in range(n):
             b = S * i
             for r in range(3):
@@ -297,7 +294,7 @@ def make_implicit_step_3d(bdf2: bool, switches, oscillating: bool):
                     gradient[r, col] = g[3 * r + col]
             if not solve_interacting(
                 ab, rhs, UNKNOWNS, COMPONENTS, work[I3_PX, :n], work[I3_PY, :n], work[I3_PZ, :n], c.pi,
-                work[I3_XS, :n], work[I3_YS, :n], work[I3_ZS, :n], gradient, spin, hh, system[S * n * (3 * S + 1) :],
+                work[I3_XS, :n], work[I3_YS, :n], work[I3_ZS, :n], gradient, spin, hh, dense_work,
                 stresslets,
             ):  # fmt: skip
                 return False
